@@ -113,6 +113,10 @@ typedef struct ws_wsc_state {
     double vy, vz;      /* lateral and normal velocity in the track frame, m/s */
     double wroll, wyaw; /* roll and yaw rates relative to the track frame, rad/s */
     double spin;        /* rotation rate about the axle, rad/s (+ rolling forward: about vx/r0) */
+    double spec_gap;    /* also return the branches not in contact whose gap along the normal is below
+                           this, as speculative points (pen <= 0, N = 0), m (0: none) */
+    double spec_N;      /* the normal force at which a speculative point's ellipse, kn and creep
+                           coefficients are given (the load it would take on landing), N */
 } ws_wsc_state;
 
 #define WS_WSC_MAX_POINTS 2
@@ -121,9 +125,11 @@ typedef struct ws_wsc_point {
     double pos[3];      /* contact point relative to the axle centre, track frame, m */
     double n[3];        /* unit contact normal, from the rail into the wheel, track frame */
     double t1[3], t2[3];/* unit tangents of the contact frame (t1 rolling direction, t2 = n x t1), track frame */
-    double pen;         /* penetration along the normal, m (> 0 in contact) */
-    double N;           /* normal force, N */
-    double kn;          /* tangent normal stiffness dN/dpen, N/m (for the solver's linearisation) */
+    double pen;         /* penetration along the normal, m (> 0 in contact; <= 0: a speculative point,
+                           -pen its gap) */
+    double N;           /* normal force, N (0 at a speculative point) */
+    double kn;          /* tangent normal stiffness dN/dpen, N/m (for the solver's linearisation; at a
+                           speculative point: at the load spec_N) */
     double a, b;        /* contact ellipse semi-axes, m */
     double r;           /* rolling radius, m */
     double delta;       /* contact angle, rad */
@@ -136,7 +142,7 @@ typedef struct ws_wsc_point {
 } ws_wsc_point;
 
 typedef struct ws_wsc_result {
-    int n[2];                                   /* points in contact on the left (0) and right (1) wheel */
+    int n[2];                                   /* points on the left (0) and right (1) wheel: in contact, then speculative */
     ws_wsc_point p[2][WS_WSC_MAX_POINTS];
     double F[3], M[3];  /* resultant force of the rails on the wheelset and its moment about the axle centre, track frame, N, N m */
 } ws_wsc_result;

@@ -432,8 +432,12 @@ int ws_wsc_eval_law(const ws_wsc_model *m, int creep, const ws_wsc_state *s, ws_
         ridge_pen(br, W, nb, s->z, pen);
         for (int k = 0; k < nb; k++) {
             pen[k] *= cos(br[k][F_DELTA]);
-            if (!(pen[k] > 0)) continue;
-            Nw[k] = W[k] * (pen[k] / br[k][F_CD]) * sqrt(pen[k] / br[k][F_CD]); /* the branch's faded normal force */
+            if (pen[k] > 0)
+                Nw[k] = W[k] * (pen[k] / br[k][F_CD]) * sqrt(pen[k] / br[k][F_CD]); /* the branch's faded normal force */
+            else if (pen[k] > -s->spec_gap && W[k] > 0)
+                Nw[k] = pen[k] - s->spec_gap; /* speculative: after every point in contact, nearest first */
+            else
+                continue;
             int q = np++;
             while (q > 0 && Nw[idx[q - 1]] < Nw[k]) { idx[q] = idx[q - 1]; q--; }
             idx[q] = k;
@@ -449,10 +453,14 @@ int ws_wsc_eval_law(const ws_wsc_model *m, int creep, const ws_wsc_state *s, ws_
             P->r = r;
             P->yw = v[F_YW];
             P->yr = v[F_YR];
-            /* Hertz from the precomputed shape: pen = cd N^(2/3) */
-            double pr = P->pen / v[F_CD], N = pr * sqrt(pr), N13 = sqrt(pr); /* (pen/c)^1.5 and its cube root */
+            /* Hertz from the precomputed shape: pen = cd N^(2/3); a speculative point takes the
+               shape it would have under spec_N, and no force */
+            const int spec = !(P->pen > 0);
+            double pr = spec ? cbrt(s->spec_N * s->spec_N) : P->pen / v[F_CD];
+            double N = pr * sqrt(pr), N13 = sqrt(pr); /* (pen/c)^1.5 and its cube root */
+            P->kn = 1.5 * N / (pr * v[F_CD]);
+            if (spec) N = 0;
             P->N = N;
-            P->kn = 1.5 * N / P->pen;
             P->a = v[F_CA] * N13;
             P->b = v[F_CB] * N13;
             /* contact frame */
@@ -476,8 +484,8 @@ int ws_wsc_eval_law(const ws_wsc_model *m, int creep, const ws_wsc_state *s, ws_
             ws_creep_in in = {.a = P->a, .b = P->b, .N = N, .mu = p->mu, .G = p->G, .nu = p->nu,
                               .xi = P->xi, .eta = P->eta, .phi = P->phi};
             const double *c = &v[F_C11];
-            ws_creep_out co;
-            switch (creep) {
+            ws_creep_out co = {0};
+            if (!spec) switch (creep) {
             case WS_CREEP_LINEAR: ws_creep_linear_(&in, c, &co); break;
             case WS_CREEP_SHE: ws_creep_she_(&in, c, &co); break;
             case WS_CREEP_POLACH: ws_creep_polach_(&in, c, &co); break;

@@ -16,6 +16,7 @@
 #include "model.h"
 
 #define CONTACT_ZETA 0.2 /* contact damping ratio on half the wheelset mass (numerical, documented) */
+#define SPEC_GAP 1e-3    /* m: a wheel this close to the rail keeps a (speculative) contact joint */
 
 static double dot3(const double *a, const double *b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
 
@@ -48,6 +49,10 @@ int ws_wheel_rail(const ws_model *m, ws_data *d, int i) {
         .wroll = dot3(ww, f.t) - dot3(vw, f.t) * tp.droll,
         .wyaw = dot3(ww, f.n) - dot3(vw, f.t) * tp.curvature,
         .spin = dot3(ww, axle),
+        /* speculative points: a wheel lifted from the rail keeps its contact joint while within
+           SPEC_GAP, so that a step in which it lands is resolved inside that step */
+        .spec_gap = SPEC_GAP,
+        .spec_N = 0.5 * (m->P_static[i][0] + m->P_static[i][1]),
     };
     ws_wsc_result *r = &d->wr[i];
     int wrc = ws_wsc_eval(m->wsc, &st, r); /* WS_WSC_CLAMPED: past the table's edge, approximate */
@@ -57,29 +62,88 @@ int ws_wheel_rail(const ws_model *m, ws_data *d, int i) {
         return WS_ERUN;
     }
     const double V = fmax(fabs(st.vx), 0.5);
+    /* the axle's direction in the track frame (wheelset_contact.h) */
+    const double ax_t[3] = {-sin(st.yaw), cos(st.yaw) * cos(st.roll), cos(st.yaw) * sin(st.roll)};
     const double mass = m->body[B_WHEELSET + i].mass;
     for (int side = 0; side < 2; side++) {
         d->ncj[i][side] = 0;
         for (int k = 0; k < r->n[side]; k++) {
             const ws_wsc_point *c = &r->p[side][k];
-            if (!(c->pen > 0) || !(c->N > 0)) continue;
+            const int spec = !(c->pen > 0);
+            if (!spec && !(c->N > 0)) continue;
+            /* The contact point follows the rail's slope. A rail is a prism along its own
+               direction, which is the track tangent only where the track does not twist: in a
+               transition the cross-section point (yc, zc) moves along
+               t (1 - kappa (yc cos roll - zc sin roll)) + roll' (yc n - zc l) per metre of track, so
+               the outer rail climbs and the inner one falls (slope roll' yc: 4 mrad on a 20 m ramp
+               of 156 mm). The rail normal is then tilted back by that slope, and on a wheel (a body
+               of revolution) the point with that normal lies ahead of (or behind) the one the
+               tables give, turned about the axle by theta (1.6 mm on the tread at 4 mrad). Without
+               it, the wheel's material point there moves along the normal at vx roll' yc (0.08 m/s
+               at 20 m/s) and ODE's velocity-level contact takes that for the wheel rising off the
+               rail: its step h times that speed biases the penetration (80 um at 1 ms, as much as
+               the static Hertz penetration) and the loads in the transition. */
+            double cpos_[3], cn_[3], ct_[3], c2_[3];
+            {
+                double yc = st.y + c->pos[1], zc = st.z + m->r0 + c->pos[2];
+                double kr = tp.droll / (1.0 - tp.curvature * (yc * cos(tp.roll) - zc * sin(tp.roll)));
+                double tr[3] = {1.0, -kr * zc, kr * yc}; /* the rail's direction (unnormalised) */
+                double an[3] = {ax_t[1] * c->n[2] - ax_t[2] * c->n[1], ax_t[2] * c->n[0] - ax_t[0] * c->n[2],
+                                ax_t[0] * c->n[1] - ax_t[1] * c->n[0]};
+                double den = dot3(an, tr), th = fabs(den) > 1e-3 ? -dot3(c->n, tr) / den : 0.0;
+                /* Rodrigues: v cos th + (a x v) sin th + a (a . v)(1 - cos th) */
+                double cth = cos(th), sth = sin(th);
+                const double *src[4] = {c->pos, c->n, c->t1, c->t2};
+                double *dst[4] = {cpos_, cn_, ct_, c2_};
+                for (int q = 0; q < 4; q++) {
+                    const double *u = src[q];
+                    double axv[3] = {ax_t[1] * u[2] - ax_t[2] * u[1], ax_t[2] * u[0] - ax_t[0] * u[2], ax_t[0] * u[1] - ax_t[1] * u[0]};
+                    double av = dot3(ax_t, u);
+                    for (int a = 0; a < 3; a++) dst[q][a] = u[a] * cth + axv[a] * sth + ax_t[a] * av * (1 - cth);
+                }
+            }
             /* track frame -> world: columns t, l, n */
             double pw[3], nw[3], t1[3], t2[3];
             for (int a = 0; a < 3; a++) {
-                pw[a] = p[a] + f.t[a] * c->pos[0] + f.l[a] * c->pos[1] + f.n[a] * c->pos[2];
-                nw[a] = f.t[a] * c->n[0] + f.l[a] * c->n[1] + f.n[a] * c->n[2];
-                t1[a] = f.t[a] * c->t1[0] + f.l[a] * c->t1[1] + f.n[a] * c->t1[2];
-                t2[a] = f.t[a] * c->t2[0] + f.l[a] * c->t2[1] + f.n[a] * c->t2[2];
+                pw[a] = p[a] + f.t[a] * cpos_[0] + f.l[a] * cpos_[1] + f.n[a] * cpos_[2];
+                nw[a] = f.t[a] * cn_[0] + f.l[a] * cn_[1] + f.n[a] * cn_[2];
+                t1[a] = f.t[a] * ct_[0] + f.l[a] * ct_[1] + f.n[a] * ct_[2];
+                t2[a] = f.t[a] * c2_[0] + f.l[a] * c2_[1] + f.n[a] * c2_[2];
             }
-            double ksec = c->N / c->pen;
-            double cd = 2.0 * CONTACT_ZETA * sqrt(fmax(c->kn, ksec) * 0.5 * mass);
+            /* Normal: ODE's soft contact gives the spring-damper F = kp (depth + h vn_end) +
+               kd vn_end at the end of the step (vn the approach speed); with the Hertz secant
+               kp = N/pen and depth = pen the force follows N + kp (pen_end - pen) (the secant, not
+               the tangent 1.5 N/pen: a chord from the tangent to the predicted penetration was
+               tried and makes flange impacts at 2 ms overshoot). A speculative point (a gap of
+               -pen) takes F = kp (pen + h vn_end) once it lands, kp the Hertz secant at the
+               penetration predicted from its approach speed (at the reference load while it still
+               moves away); ODE clamps a negative depth to zero, so it goes in as ODE's normal
+               motion instead. Without these points a wheel that lifts for one step falls freely
+               through the next (an unloaded wheel drops 0.4 mm in 2 ms, four times its static
+               penetration) and bounces: seen as a period-2 oscillation of 0 / 230 kN at 2 ms. */
+            dVector3 vp;
+            dBodyGetPointVel(w, pw[0], pw[1], pw[2], vp);
+            const double vn = -(vp[0] * nw[0] + vp[1] * nw[1] + vp[2] * nw[2]); /* approach speed, m/s */
+            double kc, depth;
+            const double kt = c->kn; /* tangent stiffness (a speculative point: at the reference load) */
+            if (!spec) {
+                kc = c->N / c->pen;
+                depth = c->pen;
+            } else {
+                double pp = c->pen + m->h * vn, pref = 1.5 * st.spec_N / kt;
+                kc = kt / 1.5 * (pp > 0 ? sqrt(pp / pref) : 1.0);
+                depth = c->pen;
+            }
+            /* damping on the tangent stiffness (a speculative point: at its predicted penetration) */
+            double cd = 2.0 * CONTACT_ZETA * sqrt((spec ? 1.5 * kc : fmax(kt, kc)) * 0.5 * mass);
             double erp, cfm;
-            ws_ode_soft(m->h, ksec, cd, &erp, &cfm);
+            ws_ode_soft(m->h, kc, cd, &erp, &cfm);
             /* secant creep coefficients of the chosen law: Kalker's scaled by the law's saturation,
-               the ratio of its force to the linear theory's (1 at small creepage) */
+               the ratio of its force to the linear theory's (1 at small creepage; a speculative
+               point: Kalker's at the reference load, bounded by mu times whatever load it takes) */
             double lx = c->f11 * c->xi, ly = c->f22 * c->eta + c->f23 * c->phi;
             double flin = sqrt(lx * lx + ly * ly), fl = sqrt(c->Fx * c->Fx + c->Fy * c->Fy);
-            double sat = flin > 1e-9 * c->N ? fmin(1.0, fl / flin) : 1.0;
+            double sat = !spec && flin > 1e-9 * c->N ? fmin(1.0, fl / flin) : 1.0;
             double f1 = sat * c->f11, f2 = sat * c->f22;
             dContact ct;
             memset(&ct, 0, sizeof ct);
@@ -94,22 +158,28 @@ int ws_wheel_rail(const ws_model *m, ws_data *d, int i) {
                 ct.geom.normal[a] = nw[a]; /* into the wheelset (body 1) */
                 ct.fdir1[a] = t1[a];
             }
-            ct.geom.depth = c->pen;
+            if (depth >= 0) {
+                ct.geom.depth = depth;
+            } else { /* ODE clamps a negative depth to 0; its normal motion term takes it instead */
+                ct.surface.mode |= dContactMotionN;
+                ct.surface.motionN = erp * depth / m->h;
+            }
             dJointID j = dJointCreateContact(d->world, d->contacts, &ct);
             dJointAttach(j, w, 0);
             dJointSetFeedback(j, &d->cfb[i][side][d->ncj[i][side]]);
             /* FDS gives -f1 xi and -f2 eta (implicitly); the law's force beyond that, chiefly the
-               spin's lateral force (-f23 phi in linear theory), is applied explicitly at the point */
-            double ex = c->Fx + f1 * c->xi, ey = c->Fy + f2 * c->eta;
+               spin's lateral force (-f23 phi in linear theory), is applied explicitly at the point
+               (none at a speculative point: it carries no load yet) */
+            double ex = spec ? 0 : c->Fx + f1 * c->xi, ey = spec ? 0 : c->Fy + f2 * c->eta;
             double *ext = d->cext[i][side][d->ncj[i][side]];
             for (int a = 0; a < 3; a++) {
-                d->cpos[i][side][d->ncj[i][side]][a] = c->pos[a];
+                d->cpos[i][side][d->ncj[i][side]][a] = cpos_[a];
                 ext[a] = ex * t1[a] + ey * t2[a];
             }
-            dBodyAddForceAtPos(w, ext[0], ext[1], ext[2], pw[0], pw[1], pw[2]);
+            if (!spec) dBodyAddForceAtPos(w, ext[0], ext[1], ext[2], pw[0], pw[1], pw[2]);
             d->ncj[i][side]++;
             /* spin moment about the contact normal (explicit) */
-            dBodyAddTorque(w, c->Mz * nw[0], c->Mz * nw[1], c->Mz * nw[2]);
+            if (!spec) dBodyAddTorque(w, c->Mz * nw[0], c->Mz * nw[1], c->Mz * nw[2]);
             if (d->ncj[i][side] >= WS_WSC_MAX_POINTS) break;
         }
     }
