@@ -271,13 +271,14 @@ static int curve_run(const char *const *extra, int n, ws_run_summary *r, const w
  * centre-plate roll springs, and the side frames' pitch balance, which the longitudinal creep
  * forces at the axle boxes upset, moves about 0.004 between a bogie's wheelsets). The flanging case also shows what the paper's balance with the arms alone misses:
  * the lateral forces' moments shift 0.06 in UN between the wheelsets of a bogie (> 0.03 tested). */
-static void rigid_curve(int *ws_failed_, const char *const *extra, int n, int flanging) {
+static void rigid_curve(int *ws_failed_, const char *transition, const char *const *extra, int n, int flanging) {
     const ws_contact_set *cs;
     const ws_scenario *s;
     ws_run_summary r;
-    /* 100 m transitions: on 40-60 m ones the rigid bogies cannot follow the twist and a wheelset
-       climbs the rail on the way out (docs/model.md) */
-    const char *sets[8] = {"track.transition=100m"};
+    /* long transitions: rigid bogies cannot follow the twist, and on 40-60 m ones a wheelset climbs
+       the rail on the way out (docs/model.md); at 30 m/s on R600 even 100 m ones leave Q/P 2.3 and a
+       lifted wheel at any step (0.5, 1 ms), 150 m ones Q/P 0.35 */
+    const char *sets[8] = {transition};
     for (int i = 0; i < n && i < 7; i++) sets[i + 1] = extra[i];
     CHECK(curve_run_opt(sets, n + 1, 1, &r, &cs, &s) == WS_OK);
     CHECK(r.steady_n > 100);
@@ -293,10 +294,10 @@ static void rigid_curve(int *ws_failed_, const char *const *extra, int n, int fl
         CHECK(r.steady[1].UN - un_a[1] < -0.03);
     }
 }
-TEST(rigid_curve_quasi_static_flanging_r350) { rigid_curve(ws_failed_, NULL, 0, 1); }
+TEST(rigid_curve_quasi_static_flanging_r350) { rigid_curve(ws_failed_, "track.transition=100m", NULL, 0, 1); }
 TEST(rigid_curve_quasi_static_r600_cant_deficiency) {
     const char *sets[] = {"track.radius=600m", "speed=30m/s", "load.cg.z=2.4m"};
-    rigid_curve(ws_failed_, sets, 3, 0);
+    rigid_curve(ws_failed_, "track.transition=150m", sets, 3, 0);
 }
 
 /* A left-hand curve with the cargo mirrored gives the mirrored result: the same UN and loads per
@@ -327,16 +328,27 @@ TEST(mirror_symmetry_left_right_curve) {
     }
 }
 
-/* Time-step convergence: 1 ms and 0.5 ms agree on the steady UN within 0.005 (measured 0.001 on the
- * flanging wheelsets, 0.003 on the last one, whose lateral position between the flanges is only
- * weakly held: 1.4 vs 2.1 mm) and on the flanging wheelsets' lateral position within 0.1 mm. */
+/* Time-step convergence: the default step h (2 ms) and h/2 agree on the steady UN within 0.005 and on
+ * the flanging wheelsets' lateral position within 0.1 mm. Measured on this short track: UN within
+ * 0.0004 (0.0687/0.0691 on the last wheelset, whose lateral position between the flanges is only
+ * weakly held: 3.17/3.26 mm; it stays where the bogie's yaw friction stuck on the way in), the
+ * flanging wheelsets' y within 1 um. Before the contact point followed the rail's slope in the
+ * transitions (sim/contact.c), 2 ms and 1 ms differed by 0.005 in UN and 1.1 mm in y there. */
 TEST(time_step_convergence) {
     const ws_contact_set *cs;
+    const ws_scenario *s;
     ws_run_summary a, b;
-    const char *half[] = {"run.dt=0.5ms"};
-    CHECK(curve_run(NULL, 0, &a, &cs) == WS_OK);
-    CHECK(curve_run(half, 1, &b, &cs) == WS_OK);
-    for (int i = 0; i < 4; i++) CHECK_NEAR(b.steady[i].UN, a.steady[i].UN, 0.005);
+    CHECK(curve_run_opt(NULL, 0, 0, &a, &cs, &s) == WS_OK);
+    char half[64];
+    snprintf(half, sizeof half, "run.dt=%.17gs", 0.5 * s->dt);
+    const char *sets[] = {half};
+    CHECK(curve_run(sets, 1, &b, &cs) == WS_OK);
+    CHECK(a.dt > 0 && fabs(b.dt - 0.5 * a.dt) < 1e-12);
+    for (int i = 0; i < 4; i++) {
+        fprintf(stderr, "wheelset %d: UN %.4f (h) %.4f (h/2), y %.3f %.3f mm\n", i + 1, a.steady[i].UN, b.steady[i].UN,
+                1e3 * a.steady[i].y, 1e3 * b.steady[i].y);
+        CHECK_NEAR(b.steady[i].UN, a.steady[i].UN, 0.005);
+    }
     for (int i = 0; i < 3; i++) CHECK_NEAR(b.steady[i].y, a.steady[i].y, 1e-4);
 }
 

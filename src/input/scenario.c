@@ -120,7 +120,7 @@ static const field FIELDS[] = {
     {"contact.G", F_QTY, WS_DIM_PRESSURE, 1e9, 1e12, 0, S(shear_modulus), 0, 0, "82GPa", "shear modulus of wheel and rail steel"},
     {"contact.nu", F_QTY, WS_DIM_NONE, 0, 0.5, 0, S(poisson), 0, 0, "0.28", "Poisson's ratio of wheel and rail steel"},
 
-    {"run.dt", F_QTY, WS_DIM_TIME, 1e-6, 0.01, 0, S(dt), 0, 0, "1ms", "integration time step (the vehicle sets a stability limit: 2.4 ms for the C70H)"},
+    {"run.dt", F_QTY, WS_DIM_TIME, 1e-6, 0.01, 0, S(dt), 0, 0, "2ms", "integration time step (the vehicle sets a stability limit: 2.4 ms for the C70H)"},
     {"run.duration", F_QTY, WS_DIM_TIME, 0, 1e5, 0, S(duration), 0, 0, "0s", "simulated time (0 = to the end of the track)"},
     {"run.rate", F_QTY, WS_DIM_FREQUENCY, 1, 1e4, 0, S(rate), 0, 0, "100Hz", "output sample rate"},
     {"run.y0", F_QTY, L, -0.02, 0.02, 0, S(y0), 0, 0, "0mm", "initial lateral offset of the wheelsets, + left"},
