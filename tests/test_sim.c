@@ -271,6 +271,8 @@ static int curve_run(const char *const *extra, int n, ws_run_summary *r, const w
  * centre-plate roll springs, and the side frames' pitch balance, which the longitudinal creep
  * forces at the axle boxes upset, moves about 0.004 between a bogie's wheelsets). The flanging case also shows what the paper's balance with the arms alone misses:
  * the lateral forces' moments shift 0.06 in UN between the wheelsets of a bogie (> 0.03 tested). */
+/* flanging: 1 checks that the arms alone miss the flanging bogies' split, -1 that no wheelset runs
+   more than 1 mm off the centre (tread contact only), 0 neither */
 static void rigid_curve(int *ws_failed_, const char *transition, const char *const *extra, int n, int flanging) {
     const ws_contact_set *cs;
     const ws_scenario *s;
@@ -288,13 +290,24 @@ static void rigid_curve(int *ws_failed_, const char *transition, const char *con
         fprintf(stderr, "wheelset %d: UN_sim %+.4f UN_qs_contact %+.4f UN_qs_arms %+.4f\n", i + 1, r.steady[i].UN, un_c[i],
                 un_a[i]);
         CHECK_NEAR(r.steady[i].UN, un_c[i], 0.01);
+        if (flanging < 0) CHECK(fabs(r.steady[i].y) < 1e-3); /* tread only: every wheelset near the centre */
     }
-    if (flanging) {
+    if (flanging > 0) {
         CHECK(r.steady[0].UN - un_a[0] > 0.03);
         CHECK(r.steady[1].UN - un_a[1] < -0.03);
     }
 }
 TEST(rigid_curve_quasi_static_flanging_r350) { rigid_curve(ws_failed_, "track.transition=100m", NULL, 0, 1); }
+/* A curve where no wheel flanges (R = 10 000 m at the balancing speed, every wheelset within 1 mm of
+ * the centre): UN_qs_contact within 0.01 as on every curve (measured within 0.0011). Eqs. 1-14 with
+ * the nominal d are 0.013 off on each wheelset here (0.0445/0.0634 against 0.0499): the rigid bogie's
+ * steering couple, lateral creep forces of +-3.8 kN at rail level, moves +-1.6 kN m of roll moment
+ * between its leading and trailing wheelsets (M_lat_axle), which the paper's balance leaves out; it
+ * falls as 1/R and cancels in the bogie's mean (0.054 against 0.050). */
+TEST(rigid_curve_quasi_static_r10000_tread_only) {
+    const char *sets[] = {"track.radius=10000m", "track.cant=0.23deg", "speed=20m/s"};
+    rigid_curve(ws_failed_, "track.transition=100m", sets, 3, -1);
+}
 TEST(rigid_curve_quasi_static_r600_cant_deficiency) {
     const char *sets[] = {"track.radius=600m", "speed=30m/s", "load.cg.z=2.4m"};
     rigid_curve(ws_failed_, "track.transition=150m", sets, 3, 0);

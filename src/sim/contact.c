@@ -90,13 +90,14 @@ int ws_wheel_rail(const ws_model *m, ws_data *d, int i) {
                 double tr[3] = {1.0, -kr * zc, kr * yc}; /* the rail's direction (unnormalised) */
                 double an[3] = {ax_t[1] * c->n[2] - ax_t[2] * c->n[1], ax_t[2] * c->n[0] - ax_t[0] * c->n[2],
                                 ax_t[0] * c->n[1] - ax_t[1] * c->n[0]};
-                double den = dot3(an, tr), th = fabs(den) > 1e-3 ? -dot3(c->n, tr) / den : 0.0;
+                double den = dot3(an, tr), th = tp.droll != 0 && fabs(den) > 1e-3 ? -dot3(c->n, tr) / den : 0.0;
                 /* Rodrigues: v cos th + (a x v) sin th + a (a . v)(1 - cos th) */
-                double cth = cos(th), sth = sin(th);
+                double cth = th == 0 ? 1.0 : cos(th), sth = th == 0 ? 0.0 : sin(th);
                 const double *src[4] = {c->pos, c->n, c->t1, c->t2};
                 double *dst[4] = {cpos_, cn_, ct_, c2_};
                 for (int q = 0; q < 4; q++) {
                     const double *u = src[q];
+                    if (th == 0) { memcpy(dst[q], u, 3 * sizeof *u); continue; }
                     double axv[3] = {ax_t[1] * u[2] - ax_t[2] * u[1], ax_t[2] * u[0] - ax_t[0] * u[2], ax_t[0] * u[1] - ax_t[1] * u[0]};
                     double av = dot3(ax_t, u);
                     for (int a = 0; a < 3; a++) dst[q][a] = u[a] * cth + axv[a] * sth + ax_t[a] * av * (1 - cth);
