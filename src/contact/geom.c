@@ -3,16 +3,13 @@
 #include "wagonsim/contact_geom.h"
 
 #include <math.h>
-
-#include "core/gsl_quiet.h"
 #include <stdlib.h>
 #include <string.h>
 
-#include <gsl/gsl_interp.h>
-#include <gsl/gsl_spline.h>
+#include "cspline.h"
 
 struct ws_geom_rail {
-    gsl_spline *s; /* height h(s) of the inclined rail head, track frame, m */
+    ws_cspline s; /* height h(s) of the inclined rail head, track frame, m */
 };
 
 ws_geom_def ws_geom_default(void) {
@@ -33,7 +30,7 @@ ws_geom_def ws_geom_default(void) {
 void ws_geom_free(ws_geom *g) {
     if (!g) return;
     if (g->rp) {
-        if (g->rp->s) gsl_spline_free(g->rp->s);
+        ws_cspline_free(&g->rp->s);
         free(g->rp);
     }
     free(g);
@@ -112,9 +109,7 @@ int ws_geom_create(const ws_profile *wheel, const ws_profile *rail, const ws_geo
     }
     g->rail_smin = s[0];
     g->rail_smax = s[n - 1];
-    ws_gsl_quiet(); /* GSL must return errors, not abort */
-    g->rp->s = gsl_spline_alloc(gsl_interp_cspline, (size_t)n);
-    int bad = !g->rp->s || gsl_spline_init(g->rp->s, s, h, (size_t)n);
+    int bad = ws_cspline_init(&g->rp->s, s, h, n);
     free(s);
     free(h);
     if (bad) { ws_geom_free(g); return ws_error_set(err, WS_EINTERNAL, "rail spline construction failed"); }
@@ -124,18 +119,16 @@ int ws_geom_create(const ws_profile *wheel, const ws_profile *rail, const ws_geo
 
 /* Rail height, slope and second derivative at outward position s (track frame); linear outside. */
 static void rail_eval(const ws_geom *g, double s, double *h, double *dh, double *d2h) {
-    const gsl_spline *sp = g->rp->s;
+    const ws_cspline *sp = &g->rp->s;
     if (s < g->rail_smin || s > g->rail_smax) {
-        double se = s < g->rail_smin ? g->rail_smin : g->rail_smax;
-        double he = gsl_spline_eval(sp, se, NULL), d = gsl_spline_eval_deriv(sp, se, NULL);
+        double se = s < g->rail_smin ? g->rail_smin : g->rail_smax, he, d;
+        ws_cspline_eval(sp, se, &he, &d, NULL);
         *h = he + d * (s - se);
         if (dh) *dh = d;
         if (d2h) *d2h = 0;
         return;
     }
-    *h = gsl_spline_eval(sp, s, NULL);
-    if (dh) *dh = gsl_spline_eval_deriv(sp, s, NULL);
-    if (d2h) *d2h = gsl_spline_eval_deriv2(sp, s, NULL);
+    ws_cspline_eval(sp, s, h, dh, d2h);
 }
 
 /* Wheel profile point S of wheel `side` in the track frame: outward s, height z. */

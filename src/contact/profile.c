@@ -6,19 +6,17 @@
 #include <errno.h>
 #include <math.h>
 
-#include "core/gsl_quiet.h"
+#include "cspline.h"
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 #include <strings.h>
 
-#include <gsl/gsl_interp.h>
-#include <gsl/gsl_spline.h>
 
 #include "wagonsim/scenario.h"
 
 struct ws_profile_spline {
-    gsl_spline *s; /* natural cubic spline z(y): C2, so curvature is continuous (Hertz needs it) */
+    ws_cspline s; /* natural cubic spline z(y): C2, so curvature is continuous (Hertz needs it) */
 };
 
 #define MAX_POINTS 200000
@@ -253,10 +251,7 @@ static int finish(ws_profile *pr, pts *p, const char *path, ws_error *err) {
     pr->ymax = pr->y[pr->n - 1];
     pr->sp = calloc(1, sizeof *pr->sp);
     if (!pr->sp) return ws_error_set(err, WS_EINTERNAL, "out of memory");
-    ws_gsl_quiet(); /* GSL must return errors, not abort */
-    pr->sp->s = gsl_spline_alloc(gsl_interp_cspline, (size_t)pr->n);
-    if (!pr->sp->s) return ws_error_set(err, WS_EINTERNAL, "out of memory");
-    if (gsl_spline_init(pr->sp->s, pr->y, pr->z, (size_t)pr->n))
+    if (ws_cspline_init(&pr->sp->s, pr->y, pr->z, pr->n))
         return ws_error_set(err, WS_EINTERNAL, "%s: spline construction failed", path);
     return WS_OK;
 }
@@ -273,7 +268,7 @@ static ws_profile *new_profile(const char *name, int kind, int shape) {
 void ws_profile_free(ws_profile *p) {
     if (!p) return;
     if (p->sp) {
-        if (p->sp->s) gsl_spline_free(p->sp->s);
+        ws_cspline_free(&p->sp->s);
         free(p->sp);
     }
     free(p->y);
@@ -398,15 +393,13 @@ int ws_profile_eval(const ws_profile *p, double y, double *z, double *dz, double
         out = y != 0;
     } else if (y < p->ymin || y > p->ymax) {
         double ye = y < p->ymin ? p->ymin : p->ymax;
-        double ze = gsl_spline_eval(p->sp->s, ye, NULL);
-        d1 = gsl_spline_eval_deriv(p->sp->s, ye, NULL);
+        double ze;
+        ws_cspline_eval(&p->sp->s, ye, &ze, &d1, NULL);
         zz = ze + d1 * (y - ye);
         d2 = 0;
         out = 1;
     } else {
-        zz = gsl_spline_eval(p->sp->s, y, NULL);
-        d1 = gsl_spline_eval_deriv(p->sp->s, y, NULL);
-        d2 = gsl_spline_eval_deriv2(p->sp->s, y, NULL);
+        ws_cspline_eval(&p->sp->s, y, &zz, &d1, &d2);
     }
     if (z) *z = zz;
     if (dz) *dz = d1;

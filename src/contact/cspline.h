@@ -1,0 +1,23 @@
+/* Private to src/contact: a natural cubic spline that GSL builds (gsl_interp_cspline) and that is
+ * evaluated here, value and both derivatives in one call. GSL's gsl_spline_eval, _deriv and _deriv2
+ * each search the knots and rebuild the interval's coefficients; the profiles are evaluated
+ * millions of times while the contact tables are built and in every step's flange refinement. The
+ * coefficients and the formulas are GSL's (b, c, d of its cspline), so the results are the same bits. */
+#ifndef WS_CONTACT_CSPLINE_H
+#define WS_CONTACT_CSPLINE_H
+
+typedef struct ws_cspline {
+    int n;                /* knots */
+    double *x, *y;        /* knots (increasing) and values, own copies */
+    double *b, *c, *d;    /* per interval i (n - 1): y + t (b + t (c + t d)), t = x - x[i] */
+} ws_cspline;
+
+/* Builds the natural cubic spline through (x, y) (n >= 3, x strictly increasing). Returns 0, or -1
+   when GSL refuses the data or memory runs out (s is then empty; ws_cspline_free is safe). */
+int ws_cspline_init(ws_cspline *s, const double *x, const double *y, int n);
+void ws_cspline_free(ws_cspline *s);
+
+/* Value and derivatives at x in [x[0], x[n-1]] (df, d2f may be NULL). */
+void ws_cspline_eval(const ws_cspline *s, double x, double *f, double *df, double *d2f);
+
+#endif
