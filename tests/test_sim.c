@@ -272,7 +272,7 @@ static int curve_run(const char *const *extra, int n, ws_run_summary *r, const w
  * forces at the axle boxes upset, moves about 0.004 between a bogie's wheelsets). The flanging case also shows what the paper's balance with the arms alone misses:
  * the lateral forces' moments shift 0.06 in UN between the wheelsets of a bogie (> 0.03 tested). */
 /* flanging: 1 checks that the arms alone miss the flanging bogies' split, -1 that no wheelset runs
-   more than 1 mm off the centre (tread contact only), 0 neither */
+   more than 1 mm off the centre (tread contact only), -2 that and Eqs. 1-14's UN_qs too, 0 none */
 static void rigid_curve(int *ws_failed_, const char *transition, const char *const *extra, int n, int flanging) {
     const ws_contact_set *cs;
     const ws_scenario *s;
@@ -291,6 +291,12 @@ static void rigid_curve(int *ws_failed_, const char *transition, const char *con
                 un_a[i]);
         CHECK_NEAR(r.steady[i].UN, un_c[i], 0.01);
         if (flanging < 0) CHECK(fabs(r.steady[i].y) < 1e-3); /* tread only: every wheelset near the centre */
+        if (flanging == -2) {
+            ws_qs_result q;
+            ws_qs_from_scenario(s, &q);
+            fprintf(stderr, "  UN_qs %+.4f (Eqs. 1-14)\n", q.ws[i].UN);
+            CHECK_NEAR(r.steady[i].UN, q.ws[i].UN, 0.01);
+        }
     }
     if (flanging > 0) {
         CHECK(r.steady[0].UN - un_a[0] > 0.03);
@@ -307,6 +313,13 @@ TEST(rigid_curve_quasi_static_flanging_r350) { rigid_curve(ws_failed_, "track.tr
 TEST(rigid_curve_quasi_static_r10000_tread_only) {
     const char *sets[] = {"track.radius=10000m", "track.cant=0.23deg", "speed=20m/s"};
     rigid_curve(ws_failed_, "track.transition=100m", sets, 3, -1);
+}
+/* Where the steering couple is small too (R = 20 000 m at the balancing speed), Eqs. 1-14 themselves
+ * hold: |UN_sim - UN_qs| < 0.01 (the issue's bound; measured up to 0.0072, on wheelset 2, whose
+ * lateral-force moment is -1.0 kN m), and UN_qs_contact within 0.0017. */
+TEST(rigid_curve_quasi_static_r20000_paper_balance) {
+    const char *sets[] = {"track.radius=20000m", "track.cant=0.117deg", "speed=20m/s"};
+    rigid_curve(ws_failed_, "track.transition=100m", sets, 3, -2);
 }
 TEST(rigid_curve_quasi_static_r600_cant_deficiency) {
     const char *sets[] = {"track.radius=600m", "speed=30m/s", "load.cg.z=2.4m"};
