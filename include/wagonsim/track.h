@@ -145,6 +145,10 @@ void ws_track_frame_at(const ws_track *t, double s, ws_track_frame *f);
  * near a centre of curvature or far from s_guess); WS_EINPUT for non-finite arguments. */
 int ws_track_project(const ws_track *t, double x, double y, double s_guess, double *s,
                      double *lateral);
+/* ws_track_project that also gives the track point at the foot (as ws_track_at(t, *s) would; tp may
+   be NULL). */
+int ws_track_project_at(const ws_track *t, double x, double y, double s_guess, double *s, double *lateral,
+                        ws_track_point *tp);
 
 /* "tangent", "transition", "curve". */
 const char *ws_track_kind_name(int kind);

@@ -25,13 +25,12 @@ int ws_wheel_rail(const ws_model *m, ws_data *d, int i) {
     const dReal *p = dBodyGetPosition(w), *R = dBodyGetRotation(w);
     const dReal *v = dBodyGetLinearVel(w), *om = dBodyGetAngularVel(w);
     double s, lat;
-    if (ws_track_project(&m->track, p[0], p[1], d->s_ws[i], &s, &lat) != WS_OK) {
+    ws_track_point tp;
+    if (ws_track_project_at(&m->track, p[0], p[1], d->s_ws[i], &s, &lat, &tp) != WS_OK) {
         snprintf(d->err, sizeof d->err, "t = %.3f s: wheelset %d lost the track (projection failed)", d->t, i + 1);
         return WS_ERUN;
     }
     d->s_ws[i] = s;
-    ws_track_point tp;
-    ws_track_at(&m->track, s, &tp);
     ws_track_frame f;
     ws_track_frame_of(&tp, &f);
     double rel[3] = {p[0] - f.origin[0], p[1] - f.origin[1], p[2] - f.origin[2]};

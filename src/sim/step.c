@@ -111,9 +111,14 @@ static void tow(const ws_model *m, ws_data *d) {
     dBodyID cb = d->body[m->lead];
     const dReal *p = dBodyGetPosition(cb), *v = dBodyGetLinearVel(cb);
     double s, lat;
-    if (ws_track_project(&m->track, p[0], p[1], d->s_body, &s, &lat) == WS_OK) d->s_body = s;
+    ws_track_point tp;
     ws_track_frame f;
-    ws_track_frame_at(&m->track, d->s_body, &f);
+    if (ws_track_project_at(&m->track, p[0], p[1], d->s_body, &s, &lat, &tp) == WS_OK) {
+        d->s_body = s;
+        ws_track_frame_of(&tp, &f);
+    } else {
+        ws_track_frame_at(&m->track, d->s_body, &f);
+    }
     double vt = v[0] * f.t[0] + v[1] * f.t[1] + v[2] * f.t[2];
     double e = m->scn.speed - vt;
     d->tow_int += e * m->h;

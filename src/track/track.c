@@ -265,6 +265,11 @@ void ws_track_frame_at(const ws_track *t, double s, ws_track_frame *f) {
 
 int ws_track_project(const ws_track *t, double x, double y, double s_guess, double *s,
                      double *lateral) {
+    return ws_track_project_at(t, x, y, s_guess, s, lateral, NULL);
+}
+
+int ws_track_project_at(const ws_track *t, double x, double y, double s_guess, double *s, double *lateral,
+                        ws_track_point *tp) {
     if (!isfinite(x) || !isfinite(y) || !isfinite(s_guess)) return WS_EINPUT;
     double si = s_guess;
     ws_track_point p;
@@ -289,6 +294,7 @@ int ws_track_project(const ws_track *t, double x, double y, double s_guess, doub
             sh = sin(p.heading);
             *s = si;
             *lateral = -(x - p.x) * sh + (y - p.y) * ch;
+            if (tp) *tp = p;
             return WS_OK;
         }
     }
