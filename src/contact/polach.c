@@ -26,6 +26,10 @@
 
 #include "contact/creep_internal.h"
 
+/* |(x, y)| without hypot's overflow guard (glibc's hypot costs about as much as the rest of the law;
+   creepages and coefficients are far from overflow) */
+static double norm2(double x, double y) { return sqrt(x * x + y * y); }
+
 void ws_creep_polach_(const ws_creep_in *in, const double c[4], ws_creep_out *out) {
     double a = in->a, b = in->b, G = in->G, Q = in->N, f = in->mu;
     double sx = in->xi, sy = in->eta, psi = in->phi;
@@ -34,9 +38,9 @@ void ws_creep_polach_(const ws_creep_in *in, const double c[4], ws_creep_out *ou
     out->Fx = out->Fy = out->Mz = 0.0;
     if (!(Q * f > 0.0)) return;
     double syC = fabs(sy + psi * a) > fabs(sy) ? sy + psi * a : sy;
-    double sC = hypot(sx, syC), s = hypot(sx, sy);
+    double sC = norm2(sx, syC), s = norm2(sx, sy);
     if (!(sC > 0.0)) return; /* no creepage */
-    double Cjk = s > 0.0 ? hypot(c[0] * sx / s, c[1] * sy / s) : c[1];
+    double Cjk = s > 0.0 ? norm2(c[0] * sx / s, c[1] * sy / s) : c[1];
     double eps = M_PI * G * a * b * Cjk * sC / (4.0 * Q * f);
     double F = 2.0 * Q * f / M_PI * (eps / (1.0 + eps * eps) + atan(eps));
     double FyS = 0.0;
