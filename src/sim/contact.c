@@ -84,12 +84,16 @@ int ws_wheel_rail(const ws_model *m, ws_data *d, int i) {
                the static Hertz penetration) and the loads in the transition. */
             double cpos_[3], cn_[3], ct_[3], c2_[3];
             {
-                double yc = st.y + c->pos[1], zc = st.z + m->r0 + c->pos[2];
-                double kr = tp.droll / (1.0 - tp.curvature * (yc * cos(tp.roll) - zc * sin(tp.roll)));
-                double tr[3] = {1.0, -kr * zc, kr * yc}; /* the rail's direction (unnormalised) */
-                double an[3] = {ax_t[1] * c->n[2] - ax_t[2] * c->n[1], ax_t[2] * c->n[0] - ax_t[0] * c->n[2],
-                                ax_t[0] * c->n[1] - ax_t[1] * c->n[0]};
-                double den = dot3(an, tr), th = tp.droll != 0 && fabs(den) > 1e-3 ? -dot3(c->n, tr) / den : 0.0;
+                double th = 0.0;
+                if (tp.droll != 0) {
+                    double yc = st.y + c->pos[1], zc = st.z + m->r0 + c->pos[2];
+                    double kr = tp.droll / (1.0 - tp.curvature * (yc * cos(tp.roll) - zc * sin(tp.roll)));
+                    double tr[3] = {1.0, -kr * zc, kr * yc}; /* the rail's direction (unnormalised) */
+                    double an[3] = {ax_t[1] * c->n[2] - ax_t[2] * c->n[1], ax_t[2] * c->n[0] - ax_t[0] * c->n[2],
+                                    ax_t[0] * c->n[1] - ax_t[1] * c->n[0]};
+                    double den = dot3(an, tr);
+                    if (fabs(den) > 1e-3) th = -dot3(c->n, tr) / den;
+                }
                 /* Rodrigues: v cos th + (a x v) sin th + a (a . v)(1 - cos th) */
                 double cth = th == 0 ? 1.0 : cos(th), sth = th == 0 ? 0.0 : sin(th);
                 const double *src[4] = {c->pos, c->n, c->t1, c->t2};
