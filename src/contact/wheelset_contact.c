@@ -4,6 +4,8 @@
 #include "wagonsim/wheelset_contact.h"
 
 #include <math.h>
+#include <pthread.h>
+#include <unistd.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -130,6 +132,92 @@ static int count_steps(double range, double step, int *n) {
     return 0;
 }
 
+/* Table building, shared out over threads: the rigid rolls R (every part takes every T-th shift),
+ * then the nodes (every T-th roll row; a node needs R at its own shift only). Every value is computed
+ * the same way whatever the thread count, so the tables are the same bits. */
+typedef struct build_part {
+    ws_wsc_model *m;
+    int part, nparts, phase; /* phase 0: R, 1: nodes */
+} build_part;
+
+static void build_node(ws_wsc_model *m, int i, int j) {
+    const ws_wsc_params *p = &m->p;
+    double r0 = m->g->def.r0;
+    double u = -p->ymax + i * p->dy, rho = m->R[i] - p->rollmax + j * p->droll;
+    ws_wheel_contacts wc;
+    ws_geom_wheel(m->g, 0, u, rho, r0, &wc);
+    node *nd = &m->t[j * m->nu + i];
+    nd->n = 0;
+    for (int k = 0; k < wc.n; k++) {
+        const ws_contact *c = &wc.c[k];
+        double B = isfinite(c->kry) ? c->B : 0.5 * (c->kwy + 1.0 / KNIFE_CROWN_RADIUS);
+        ws_hertz_shape_t sh;
+        if (ws_hertz_shape(c->A, B, p->E, p->nu, &sh)) continue; /* concave: not a contact (A, B <= 0) */
+        double *v = nd->v[nd->n++];
+        v[F_GAP] = c->gap;
+        v[F_DELTA] = c->delta;
+        v[F_R] = c->r;
+        v[F_YW] = c->yw;
+        v[F_YR] = c->yr;
+        v[F_A] = c->A;
+        v[F_B] = B;
+        v[F_CA] = sh.ca;
+        v[F_CB] = sh.cb;
+        v[F_CD] = sh.cd;
+        ws_kalker_coeffs(sh.ca / sh.cb, p->nu, &v[F_C11]);
+    }
+    /* the ridges to the adjacent stored minima (in yw) */
+    for (int k = 0; k < nd->n; k++) {
+        double *v = nd->v[k];
+        int lo = -1, hi = -1;
+        for (int t = 0; t < nd->n; t++) {
+            double yt = nd->v[t][F_YW];
+            if (t == k) continue;
+            if (yt < v[F_YW] && (lo < 0 || yt > nd->v[lo][F_YW])) lo = t;
+            if (yt > v[F_YW] && (hi < 0 || yt < nd->v[hi][F_YW])) hi = t;
+        }
+        v[F_HL] = lo < 0 ? NAN : ridge_between(m->g, u, rho, r0, nd->v[lo][F_YW], v[F_YW]);
+        v[F_HR] = hi < 0 ? NAN : ridge_between(m->g, u, rho, r0, v[F_YW], nd->v[hi][F_YW]);
+    }
+}
+
+static void *build_run(void *arg) {
+    const build_part *b = arg;
+    ws_wsc_model *m = b->m;
+    const ws_wsc_params *p = &m->p;
+    if (b->phase == 0) {
+        for (int i = b->part; i < m->nu; i += b->nparts) {
+            ws_rigid rig;
+            ws_error e2;
+            m->R[i] = ws_geom_rigid(m->g, -p->ymax + i * p->dy, &rig, &e2) ? 0.0 : rig.roll;
+        }
+    } else {
+        for (int j = b->part; j < m->nr; j += b->nparts)
+            for (int i = 0; i < m->nu; i++) build_node(m, i, j);
+    }
+    return NULL;
+}
+
+#define BUILD_MAX_THREADS 8
+
+static void build_parallel(ws_wsc_model *m) {
+    long ncpu = sysconf(_SC_NPROCESSORS_ONLN);
+    int T = ncpu < 1 ? 1 : ncpu > BUILD_MAX_THREADS ? BUILD_MAX_THREADS : (int)ncpu;
+    for (int phase = 0; phase < 2; phase++) {
+        build_part parts[BUILD_MAX_THREADS];
+        pthread_t th[BUILD_MAX_THREADS];
+        int started = 1;
+        for (int k = 0; k < T; k++) parts[k] = (build_part){m, k, T, phase};
+        for (int k = 1; k < T; k++) {
+            if (pthread_create(&th[k], NULL, build_run, &parts[k])) break;
+            started++;
+        }
+        build_run(&parts[0]);
+        for (int k = 1; k < started; k++) pthread_join(th[k], NULL);
+        for (int k = started; k < T; k++) build_run(&parts[k]); /* a thread that could not start: its share here */
+    }
+}
+
 int ws_wsc_create(const ws_profile *wheel, const ws_profile *rail, const ws_geom_def *geom,
                   const ws_wsc_params *p, ws_wsc_model **out, ws_error *err) {
     *out = NULL;
@@ -158,51 +246,7 @@ int ws_wsc_create(const ws_profile *wheel, const ws_profile *rail, const ws_geom
     m->t = calloc((size_t)m->nu * (size_t)m->nr, sizeof *m->t);
     m->R = calloc((size_t)m->nu, sizeof *m->R);
     if (!m->t || !m->R) { ws_wsc_free(m); return ws_error_set(err, WS_EINTERNAL, "out of memory"); }
-    double r0 = m->g->def.r0;
-    for (int i = 0; i < m->nu; i++) {
-        ws_rigid rig;
-        ws_error e2;
-        m->R[i] = ws_geom_rigid(m->g, -p->ymax + i * p->dy, &rig, &e2) ? 0.0 : rig.roll;
-    }
-    for (int j = 0; j < m->nr; j++)
-        for (int i = 0; i < m->nu; i++) {
-            double u = -p->ymax + i * p->dy, rho = m->R[i] - p->rollmax + j * p->droll;
-            ws_wheel_contacts wc;
-            ws_geom_wheel(m->g, 0, u, rho, r0, &wc);
-            node *nd = &m->t[j * m->nu + i];
-            nd->n = 0;
-            for (int k = 0; k < wc.n; k++) {
-                const ws_contact *c = &wc.c[k];
-                double B = isfinite(c->kry) ? c->B : 0.5 * (c->kwy + 1.0 / KNIFE_CROWN_RADIUS);
-                ws_hertz_shape_t sh;
-                if (ws_hertz_shape(c->A, B, p->E, p->nu, &sh)) continue; /* concave: not a contact (A, B <= 0) */
-                double *v = nd->v[nd->n++];
-                v[F_GAP] = c->gap;
-                v[F_DELTA] = c->delta;
-                v[F_R] = c->r;
-                v[F_YW] = c->yw;
-                v[F_YR] = c->yr;
-                v[F_A] = c->A;
-                v[F_B] = B;
-                v[F_CA] = sh.ca;
-                v[F_CB] = sh.cb;
-                v[F_CD] = sh.cd;
-                ws_kalker_coeffs(sh.ca / sh.cb, p->nu, &v[F_C11]);
-            }
-            /* the ridges to the adjacent stored minima (in yw) */
-            for (int k = 0; k < nd->n; k++) {
-                double *v = nd->v[k];
-                int lo = -1, hi = -1;
-                for (int t = 0; t < nd->n; t++) {
-                    double yt = nd->v[t][F_YW];
-                    if (t == k) continue;
-                    if (yt < v[F_YW] && (lo < 0 || yt > nd->v[lo][F_YW])) lo = t;
-                    if (yt > v[F_YW] && (hi < 0 || yt < nd->v[hi][F_YW])) hi = t;
-                }
-                v[F_HL] = lo < 0 ? NAN : ridge_between(m->g, u, rho, r0, nd->v[lo][F_YW], v[F_YW]);
-                v[F_HR] = hi < 0 ? NAN : ridge_between(m->g, u, rho, r0, v[F_YW], nd->v[hi][F_YW]);
-            }
-        }
+    build_parallel(m);
     for (int j = 0; j < m->nr; j++)
         for (int i = 0; i < m->nu; i++) {
             node *nd = &m->t[j * m->nu + i];
