@@ -9,7 +9,10 @@
  *   exactly; the friction bound mu N is ODE's friction pyramid (dContactApprox1: |F_i| <= mu N per
  *   direction);
  * - the rest of the law's force (chiefly the spin's lateral force f23 phi) and its spin moment are
- *   applied explicitly at the contact point. */
+ *   applied explicitly at the contact point;
+ * - the point and its frame are turned about the axle to follow the rail's slope where the track
+ *   twists (below), and a wheel within SPEC_GAP of the rail keeps a speculative joint that takes
+ *   load only if it lands during the step (docs/model.md). */
 #include <math.h>
 #include <string.h>
 
