@@ -117,7 +117,8 @@ typedef struct ws_wsc_state {
     double spec_gap;    /* also return the branches not in contact whose gap along the normal is below
                            this, as speculative points (pen <= 0, N = 0), m (0: none) */
     double spec_N;      /* the normal force at which a speculative point's ellipse, kn and creep
-                           coefficients are given (the load it would take on landing), N */
+                           coefficients are given (the load it would take on landing), N; speculative
+                           points need spec_N > 0 */
 } ws_wsc_state;
 
 #define WS_WSC_MAX_POINTS 2
@@ -131,6 +132,7 @@ typedef struct ws_wsc_point {
     double N;           /* normal force, N (0 at a speculative point) */
     double kn;          /* tangent normal stiffness dN/dpen, N/m (for the solver's linearisation; at a
                            speculative point: at the load spec_N) */
+    double pen_ref;     /* a speculative point: its penetration under spec_N (unfaded), m; else pen */
     double a, b;        /* contact ellipse semi-axes, m */
     double r;           /* rolling radius, m */
     double delta;       /* contact angle, rad */

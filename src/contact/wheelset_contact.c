@@ -478,7 +478,7 @@ int ws_wsc_eval_law(const ws_wsc_model *m, int creep, const ws_wsc_state *s, ws_
             pen[k] *= cos(br[k][F_DELTA]);
             if (pen[k] > 0)
                 Nw[k] = W[k] * (pen[k] / br[k][F_CD]) * sqrt(pen[k] / br[k][F_CD]); /* the branch's faded normal force */
-            else if (pen[k] > -s->spec_gap && W[k] > 0)
+            else if (pen[k] > -s->spec_gap && W[k] > 0 && s->spec_N > 0)
                 Nw[k] = pen[k] - s->spec_gap; /* speculative: after every point in contact, nearest first */
             else
                 continue;
@@ -503,6 +503,7 @@ int ws_wsc_eval_law(const ws_wsc_model *m, int creep, const ws_wsc_state *s, ws_
             double pr = spec ? cbrt(s->spec_N * s->spec_N) : P->pen / v[F_CD];
             double N = pr * sqrt(pr), N13 = sqrt(pr); /* (pen/c)^1.5 and its cube root */
             P->kn = 1.5 * N / (pr * v[F_CD]);
+            P->pen_ref = spec ? pr * v[F_CD] : P->pen;
             if (spec) N = 0;
             P->N = N;
             P->a = v[F_CA] * N13;

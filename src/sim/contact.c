@@ -12,7 +12,7 @@
  *   applied explicitly at the contact point;
  * - the point and its frame are turned about the axle to follow the rail's slope where the track
  *   twists (below), and a wheel within SPEC_GAP of the rail keeps a speculative joint that takes
- *   load only if it lands during the step (docs/model.md). */
+ *   load only if the step (nearly) closes its gap (docs/model.md). */
 #include <math.h>
 #include <string.h>
 
@@ -94,8 +94,10 @@ int ws_wheel_rail(const ws_model *m, ws_data *d, int i) {
                     double tr[3] = {1.0, -kr * zc, kr * yc}; /* the rail's direction (unnormalised) */
                     double an[3] = {ax_t[1] * c->n[2] - ax_t[2] * c->n[1], ax_t[2] * c->n[0] - ax_t[0] * c->n[2],
                                     ax_t[0] * c->n[1] - ax_t[1] * c->n[0]};
+                        /* (a x n) . tr ~ cos(delta): near-vertical flanks (delta > 84 deg) are left
+                       unturned, and the turn is at most 20 mrad (the steepest ramps give ~8) */
                     double den = dot3(an, tr);
-                    if (fabs(den) > 1e-3) th = -dot3(c->n, tr) / den;
+                    if (fabs(den) > 0.1) th = fmax(-0.02, fmin(0.02, -dot3(c->n, tr) / den));
                 }
                 /* Rodrigues: v cos th + (a x v) sin th + a (a . v)(1 - cos th) */
                 double cth = th == 0 ? 1.0 : cos(th), sth = th == 0 ? 0.0 : sin(th);
@@ -122,9 +124,9 @@ int ws_wheel_rail(const ws_model *m, ws_data *d, int i) {
                kp = N/pen and depth = pen the force follows N + kp (pen_end - pen) (the secant, not
                the tangent 1.5 N/pen: a chord from the tangent to the predicted penetration was
                tried and makes flange impacts at 2 ms overshoot). A speculative point (a gap of
-               -pen) takes F = kp (pen + h vn_end) once it lands, kp the Hertz secant at the
-               penetration predicted from its approach speed (at the reference load while it still
-               moves away); ODE clamps a negative depth to zero, so it goes in as ODE's normal
+               -pen) takes F = kp (pen + h vn_end) + kd vn_end once it lands, kp the Hertz secant at
+               the penetration predicted from its approach speed, at least that at a quarter of the
+               reference load's penetration; ODE clamps a negative depth to zero, so it goes in as ODE's normal
                motion instead. Without these points a wheel that lifts for one step falls freely
                through the next (an unloaded wheel drops 0.4 mm in 2 ms, four times its static
                penetration) and bounces: seen as a period-2 oscillation of 0 / 230 kN at 2 ms. */
@@ -137,11 +139,16 @@ int ws_wheel_rail(const ws_model *m, ws_data *d, int i) {
                 kc = c->N / c->pen;
                 depth = c->pen;
             } else {
-                double pp = c->pen + m->h * vn, pref = 1.5 * st.spec_N / kt;
-                kc = kt / 1.5 * (pp > 0 ? sqrt(pp / pref) : 1.0);
+                /* the secant at the predicted penetration, not below a quarter of the reference
+                   one (the prediction has the start-of-step speed only: an unloaded wheel gains
+                   0.4 mm in a 2 ms step, and a near-zero stiffness would let it sink) */
+                double pp = c->pen + m->h * vn, pref = c->pen_ref;
+                kc = kt / 1.5 * sqrt(fmax(pp, 0.25 * pref) / pref);
                 depth = c->pen;
             }
-            /* damping on the tangent stiffness (a speculative point: at its predicted penetration) */
+            /* damping on the tangent stiffness (a speculative point: at its own stiffness; its
+               damper makes it take load when the step would close all but kd / (h kp + kd) of
+               the gap, about 12 % at 2 ms; undamped, a 25 m/s run on 20 m transitions climbed out) */
             double cd = 2.0 * CONTACT_ZETA * sqrt((spec ? 1.5 * kc : fmax(kt, kc)) * 0.5 * mass);
             double erp, cfm;
             ws_ode_soft(m->h, kc, cd, &erp, &cfm);
