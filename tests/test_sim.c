@@ -267,9 +267,10 @@ static int curve_run(const char *const *extra, int n, ws_run_summary *r, const w
 
 /* --rigid steady curving against the quasi-static balance with the contact points where they are
  * (ws_qs_compare_run, docs/model.md): |UN_sim - UN_qs_contact| < 0.01 per wheelset (the issue's
- * bound; measured up to 0.0075 over nine curves: the carbody rolls up to 0.9 mrad on the rigid mode's
- * centre-plate roll springs, and the side frames' pitch balance, which the longitudinal creep
- * forces at the axle boxes upset, moves about 0.004 between a bogie's wheelsets). The flanging case also shows what the paper's balance with the arms alone misses:
+ * bound; measured up to 0.0089 over eleven curves, docs/model.md: the carbody rolls up to 0.9 mrad
+ * on the rigid mode's centre-plate roll springs, and the side frames' pitch balance, which the
+ * longitudinal creep forces at the axle boxes upset, moves about 0.004 between a bogie's
+ * wheelsets). The flanging case also shows what the paper's balance with the arms alone misses:
  * the lateral forces' moments shift 0.06 in UN between the wheelsets of a bogie (> 0.03 tested). */
 /* flanging: 1 checks that the arms alone miss the flanging bogies' split, -1 that no wheelset runs
    more than 1 mm off the centre (tread contact only), -2 that and Eqs. 1-14's UN_qs too, 0 none */
@@ -277,9 +278,9 @@ static void rigid_curve(int *ws_failed_, const char *transition, const char *con
     const ws_contact_set *cs;
     const ws_scenario *s;
     ws_run_summary r;
-    /* long transitions: rigid bogies cannot follow the twist, and on 40-60 m ones a wheelset climbs
-       the rail on the way out (docs/model.md); at 30 m/s on R600 even 100 m ones leave Q/P 2.3 and a
-       lifted wheel at any step (0.5, 1 ms), 150 m ones Q/P 0.35 */
+    /* 100 m transitions: with the rigid mode's roll springs following the twist (sim/elements.c)
+       the rigid wagon runs through them at Q/P <= 0.35; 40 m ones (156 mm of cant) leave 0.64 and a
+       lifted wheel at 30 m/s on R600 */
     const char *sets[8] = {transition};
     for (int i = 0; i < n && i < 7; i++) sets[i + 1] = extra[i];
     CHECK(curve_run_opt(sets, n + 1, 1, &r, &cs, &s) == WS_OK);
@@ -305,25 +306,25 @@ static void rigid_curve(int *ws_failed_, const char *transition, const char *con
 }
 TEST(rigid_curve_quasi_static_flanging_r350) { rigid_curve(ws_failed_, "track.transition=100m", NULL, 0, 1); }
 /* A curve where no wheel flanges (R = 10 000 m at the balancing speed, every wheelset within 1 mm of
- * the centre): UN_qs_contact within 0.01 as on every curve (measured within 0.0011). Eqs. 1-14 with
- * the nominal d are 0.013 off on each wheelset here (0.0445/0.0634 against 0.0499): the rigid bogie's
- * steering couple, lateral creep forces of +-3.8 kN at rail level, moves +-1.6 kN m of roll moment
- * between its leading and trailing wheelsets (M_lat_axle), which the paper's balance leaves out; it
- * falls as 1/R and cancels in the bogie's mean (0.054 against 0.050). */
+ * the centre): UN_qs_contact within 0.01 as on every curve (measured within 0.0009). Eqs. 1-14 with
+ * the nominal d are up to 0.012 off here (0.0467/0.0615/0.0406/0.0547 against 0.0497): the rigid
+ * bogie's steering couple, lateral creep forces of a few kN at rail level, moves about 1.5 kN m of
+ * roll moment between its leading and trailing wheelsets (M_lat_axle), which the paper's balance
+ * leaves out; it falls with R and cancels in the bogie's mean (0.054 and 0.048 against 0.050). */
 TEST(rigid_curve_quasi_static_r10000_tread_only) {
     const char *sets[] = {"track.radius=10000m", "track.cant=0.23deg", "speed=20m/s"};
     rigid_curve(ws_failed_, "track.transition=100m", sets, 3, -1);
 }
 /* Where the steering couple is small too (R = 20 000 m at the balancing speed), Eqs. 1-14 themselves
- * hold: |UN_sim - UN_qs| < 0.01 (the issue's bound; measured up to 0.0072, on wheelset 2, whose
- * lateral-force moment is -1.0 kN m), and UN_qs_contact within 0.0017. */
+ * hold: |UN_sim - UN_qs| < 0.01 (the issue's bound; measured up to 0.0077, on wheelset 2), and
+ * UN_qs_contact within 0.0020. */
 TEST(rigid_curve_quasi_static_r20000_paper_balance) {
     const char *sets[] = {"track.radius=20000m", "track.cant=0.117deg", "speed=20m/s"};
     rigid_curve(ws_failed_, "track.transition=100m", sets, 3, -2);
 }
 TEST(rigid_curve_quasi_static_r600_cant_deficiency) {
     const char *sets[] = {"track.radius=600m", "speed=30m/s", "load.cg.z=2.4m"};
-    rigid_curve(ws_failed_, "track.transition=150m", sets, 3, 0);
+    rigid_curve(ws_failed_, "track.transition=100m", sets, 3, 0);
 }
 
 /* A left-hand curve with the cargo mirrored gives the mirrored result: the same UN and loads per

@@ -51,6 +51,7 @@ void ws_elements_build(ws_model *m) {
     const double sb = 0.5 * v->side_bearer_spacing, hcp = v->centre_plate_height, hn = v->spring_height;
     const ws_body_init *cb = &m->body[B_CARBODY];
     m->nel = 0;
+    int plate[2];
     for (int q = 0; q < 2; q++) {
         const double xq = q == 0 ? l : -l;
         const int bol = B_BOLSTER + q;
@@ -58,6 +59,7 @@ void ws_elements_build(ws_model *m) {
         double Wq = cb->mass * g * share;
 
         /* centre plate: carbody on the bolster */
+        plate[q] = m->nel;
         ws_element *e = add(m, EL_CENTRE_PLATE, B_CARBODY, bol);
         anchor(m, B_CARBODY, xq, 0, hcp, e->pa);
         anchor(m, bol, xq, 0, hcp, e->pb);
@@ -158,6 +160,8 @@ void ws_elements_build(ws_model *m) {
         x->k[0] = v->cross_brace_k;
         x->d[0] = damp(v->cross_brace_k, v->side_frame.mass, ZETA_NEST);
     }
+    m->el[plate[0]].pair = plate[1];
+    m->el[plate[1]].pair = plate[0];
 }
 
 int ws_elements_add(const ws_model *m, ws_data *d) {
@@ -295,11 +299,22 @@ void ws_elements_update(const ws_model *m, ws_data *d) {
             dJointSetAMotorParam(d->joint2[i], dParamVel2, -th / PLATE_SEAT_TAU);
             dJointSetAMotorParam(d->joint2[i], dParamFMax2, e->rigid_roll ? 0.0 : N * e->radius);
             if (e->rigid_roll) {
-                /* the roll spring of rigid mode, about the bolster's x axis */
+                /* the roll spring of rigid mode, about the bolster's x axis. Its zero follows the
+                   track's twist: where the cant changes, the two bolsters sit at different track
+                   roll, and the carbody, held by both springs, would take the mean and put the
+                   difference on the plates as roll moments (0.7 MN m each on an 80 m ramp, where a
+                   bogie's wheels can react 0.35 MN m: they lift). The carbody is taken as free in
+                   torsion (an open wagon's body is soft in torsion; the paper's model has no twist),
+                   so each spring holds the roll relative to the mean track roll at the plates. */
+                ws_track_point tq, to;
+                ws_track_at(&m->track, d->s_body + e->pa[0], &tq);
+                ws_track_at(&m->track, d->s_body + m->el[e->pair].pa[0], &to);
+                double th0 = 0.5 * (to.roll - tq.roll); /* carbody at the mean, bolster at its own */
+                double rate0 = m->scn.speed * 0.5 * (to.droll - tq.droll);
                 const dReal *wa = dBodyGetAngularVel(A), *wb = dBodyGetAngularVel(B);
                 double xb[3] = {Rb[0], Rb[4], Rb[8]};
                 double rate = (wa[0] - wb[0]) * xb[0] + (wa[1] - wb[1]) * xb[1] + (wa[2] - wb[2]) * xb[2];
-                double T = -(e->k[0] * th + e->d[0] * rate);
+                double T = -(e->k[0] * (th - th0) + e->d[0] * (rate - rate0));
                 dBodyAddTorque(A, T * xb[0], T * xb[1], T * xb[2]);
                 dBodyAddTorque(B, -T * xb[0], -T * xb[1], -T * xb[2]);
             }

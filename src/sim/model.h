@@ -56,6 +56,7 @@ typedef struct ws_element {
     double bearer_mu, bearer_arm, bearer_f0; /* centre plate: side bearer friction, half spacing m, preload N */
     double axis[3];     /* EL_HINGE: axis in body a's frame */
     int rigid_roll;     /* centre plate: no rocking (rigid mode) */
+    int pair;           /* centre plate: the element of the other bogie's plate */
 } ws_element;
 
 #define WS_MAX_ELEMENTS 64
