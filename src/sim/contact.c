@@ -64,8 +64,14 @@ int ws_wheel_rail(const ws_model *m, ws_data *d, int i) {
         return WS_ERUN;
     }
     const double V = fmax(fabs(st.vx), 0.5);
-    /* the axle's direction in the track frame (wheelset_contact.h) */
-    const double ax_t[3] = {-sin(st.yaw), cos(st.yaw) * cos(st.roll), cos(st.yaw) * sin(st.roll)};
+    /* the axle's direction in the track frame (wheelset_contact.h), for the slope turn below: only
+       where the track twists */
+    double ax_t[3] = {0, 1, 0};
+    if (tp.droll != 0) {
+        ax_t[0] = -sin(st.yaw);
+        ax_t[1] = cos(st.yaw) * cos(st.roll);
+        ax_t[2] = cos(st.yaw) * sin(st.roll);
+    }
     const double mass = m->body[B_WHEELSET + i].mass;
     for (int side = 0; side < 2; side++) {
         d->ncj[i][side] = 0;

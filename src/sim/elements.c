@@ -258,6 +258,8 @@ static void spring_force(const ws_element *e, const double dl[3], const double d
 }
 
 void ws_elements_update(const ws_model *m, ws_data *d) {
+    double plate_roll[WS_MAX_ELEMENTS], plate_droll[WS_MAX_ELEMENTS]; /* rigid mode: track roll at each plate */
+    int plates_done = 0;
     for (int i = 0; i < m->nel; i++) {
         const ws_element *e = &m->el[i];
         dBodyID A = d->body[e->a], B = d->body[e->b];
@@ -306,11 +308,19 @@ void ws_elements_update(const ws_model *m, ws_data *d) {
                    bogie's wheels can react 0.35 MN m: they lift). The carbody is taken as free in
                    torsion (an open wagon's body is soft in torsion; the paper's model has no twist),
                    so each spring holds the roll relative to the mean track roll at the plates. */
-                ws_track_point tq, to;
-                ws_track_at(&m->track, d->s_body + e->pa[0], &tq);
-                ws_track_at(&m->track, d->s_body + m->el[e->pair].pa[0], &to);
-                double th0 = 0.5 * (to.roll - tq.roll); /* carbody at the mean, bolster at its own */
-                double rate0 = m->scn.speed * 0.5 * (to.droll - tq.droll);
+                if (!plates_done) { /* both plates at once, once per step */
+                    const int pl[2] = {i, e->pair};
+                    for (int q = 0; q < 2; q++) {
+                        ws_track_point tq;
+                        ws_track_at(&m->track, d->s_body + m->el[pl[q]].pa[0], &tq);
+                        plate_roll[pl[q]] = tq.roll;
+                        plate_droll[pl[q]] = tq.droll;
+                    }
+                    plates_done = 1;
+                }
+                /* carbody at the mean, bolster at its own */
+                double th0 = 0.5 * (plate_roll[e->pair] - plate_roll[i]);
+                double rate0 = m->scn.speed * 0.5 * (plate_droll[e->pair] - plate_droll[i]);
                 const dReal *wa = dBodyGetAngularVel(A), *wb = dBodyGetAngularVel(B);
                 double xb[3] = {Rb[0], Rb[4], Rb[8]};
                 double rate = (wa[0] - wb[0]) * xb[0] + (wa[1] - wb[1]) * xb[1] + (wa[2] - wb[2]) * xb[2];
