@@ -23,6 +23,16 @@ static void drop(pair *p) {
     ws_profile_free(p->r);
 }
 
+/* The pair (make) and its rigid-contact table over +-ymax in steps dy; NULL, with the pair dropped,
+ * when either fails. */
+static ws_geom_table *pair_table(pair *p, const char *wheel, const char *rail, ws_geom_def d, double ymax, double dy) {
+    if (make(p, wheel, rail, d)) { drop(p); return NULL; }
+    ws_geom_table *t;
+    ws_error e;
+    if (ws_geom_table_build(p->g, ymax, dy, &t, &e)) { fprintf(stderr, "%s\n", e.msg); drop(p); return NULL; }
+    return t;
+}
+
 static ws_geom_def knife_def(void) {
     ws_geom_def d = ws_geom_default();
     d.gauge = 1.5; /* knife edges 1.5 m apart, under the tape circles (b2b/2 + 70 mm = 0.75 m) */
@@ -97,10 +107,9 @@ TEST(conicity_of_linear_dr) {
  * roll factor (1 + gamma r0 / e0) derived above. Tolerance 0.2 %: the factor is first order. */
 TEST(cone_knife_equivalent_conicity) {
     pair p;
-    if (make(&p, "cone:0.05", "knife", knife_def())) { CHECK(0); return; }
-    ws_geom_table *t;
+    ws_geom_table *t = pair_table(&p, "cone:0.05", "knife", knife_def(), 0.008, 2e-4);
+    if (!t) { CHECK(0); return; }
     ws_error e;
-    CHECK(ws_geom_table_build(p.g, 0.008, 2e-4, &t, &e) == WS_OK);
     ws_conicity k;
     CHECK(ws_conicity_table(t, 0.003, &k, &e) == WS_OK);
     fprintf(stderr, "cone 0.05 on knife edges: tan ge = %.6f (gamma (1 + gamma r0/e0) = %.6f)\n", k.tan_ge,
@@ -112,11 +121,7 @@ TEST(cone_knife_equivalent_conicity) {
 }
 
 static ws_geom_table *s1002_table(pair *p) {
-    if (make(p, "s1002", "uic60", ws_geom_default())) return NULL;
-    ws_geom_table *t;
-    ws_error e;
-    if (ws_geom_table_build(p->g, 0.010, 1e-4, &t, &e)) { fprintf(stderr, "%s\n", e.msg); return NULL; }
-    return t;
+    return pair_table(p, "s1002", "uic60", ws_geom_default(), 0.010, 1e-4);
 }
 
 /* S1002 / UIC60 1:40, 1435 / 1360: the geometry is mirror-symmetric, so dr(-y) = -dr(y), roll(-y)
@@ -126,7 +131,7 @@ TEST(s1002_uic60_symmetry_and_flange) {
     pair p;
     ws_geom_table *t = s1002_table(&p);
     CHECK(t != NULL);
-    if (!t) { drop(&p); return; }
+    if (!t) return; /* pair_table dropped the pair */
     int half = (t->n - 1) / 2;
     for (int j = 0; j <= half; j++) {
         const ws_rigid *a = &t->e[half + j], *b = &t->e[half - j];
@@ -159,7 +164,7 @@ TEST(s1002_uic60_table_interpolation) {
     pair p;
     ws_geom_table *t = s1002_table(&p);
     CHECK(t != NULL);
-    if (!t) { drop(&p); return; }
+    if (!t) return; /* pair_table dropped the pair */
     double maxerr = 0, maxdelta = 0, maxall = 0, yall = 0;
     int jumps = 0;
     for (int i = 0; i + 1 < t->n; i++) {
@@ -194,7 +199,7 @@ TEST(s1002_uic60_equivalent_conicity) {
     pair p;
     ws_geom_table *t = s1002_table(&p);
     CHECK(t != NULL);
-    if (!t) { drop(&p); return; }
+    if (!t) return; /* pair_table dropped the pair */
     ws_conicity k;
     ws_error e;
     CHECK(ws_conicity_table(t, 0.003, &k, &e) == WS_OK);
@@ -217,11 +222,9 @@ TEST(lm_chn60_approx_flange_and_conicity) {
     ws_geom_def d = ws_geom_default();
     d.back_to_back = 1.353;
     pair p;
-    if (make(&p, "LM-approx", "CHN60-approx", d)) { CHECK(0); return; }
-    ws_geom_table *t;
+    ws_geom_table *t = pair_table(&p, "LM-approx", "CHN60-approx", d, 0.015, 1e-4);
+    if (!t) { CHECK(0); return; }
     ws_error e;
-    CHECK(ws_geom_table_build(p.g, 0.015, 1e-4, &t, &e) == WS_OK);
-    if (!t) { drop(&p); return; }
     int half = (t->n - 1) / 2;
     for (int j = 0; j <= half; j++) {
         CHECK_NEAR(t->e[half + j].dr, -t->e[half - j].dr, 1e-9);
@@ -260,11 +263,9 @@ TEST(approx_cross_pairings) {
         ws_geom_def d = ws_geom_default();
         d.back_to_back = c[i].b2b;
         pair p;
-        if (make(&p, c[i].w, c[i].r, d)) { CHECK(0); continue; }
-        ws_geom_table *t;
+        ws_geom_table *t = pair_table(&p, c[i].w, c[i].r, d, 0.015, 1e-4);
+        if (!t) { CHECK(0); continue; }
         ws_error e;
-        CHECK(ws_geom_table_build(p.g, 0.015, 1e-4, &t, &e) == WS_OK);
-        if (!t) { drop(&p); continue; }
         ws_conicity k;
         CHECK(ws_conicity_table(t, 0.003, &k, &e) == WS_OK);
         fprintf(stderr, "%s/%s 1:40 1435/%.0f: flange from %.4f mm, tan ge(3 mm) = %.4f\n", c[i].w, c[i].r,
@@ -288,7 +289,7 @@ TEST(contact_lead) {
 TEST(s1002_uic60_two_point) {
     pair p;
     ws_geom_table *t = s1002_table(&p);
-    if (!t) { CHECK(0); drop(&p); return; }
+    if (!t) { CHECK(0); return; } /* pair_table dropped the pair */
     ws_rigid r;
     ws_error e;
     CHECK(ws_geom_rigid(p.g, t->y_flange[0] - 2e-7, &r, &e) == WS_OK);
@@ -478,11 +479,9 @@ TEST(s1002_uic60_1in20_tread_slope) {
     ws_geom_def d = ws_geom_default();
     d.inclination = atan(1.0 / 20);
     pair p;
-    if (make(&p, "s1002", "uic60", d)) { CHECK(0); return; }
-    ws_geom_table *t;
+    ws_geom_table *t = pair_table(&p, "s1002", "uic60", d, 0.008, 1e-4);
+    if (!t) { CHECK(0); return; }
     ws_error e;
-    CHECK(ws_geom_table_build(p.g, 0.008, 1e-4, &t, &e) == WS_OK);
-    if (!t) { drop(&p); return; }
     int half = (t->n - 1) / 2;
     double yw0 = t->e[half].s[0].c.yw, f, df, d2f;
     ws_profile_eval(p.w, yw0, &f, &df, &d2f);

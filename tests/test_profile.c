@@ -10,16 +10,38 @@ static ws_profile *load(const char *name, int kind) {
     return p;
 }
 
+/* Largest height difference of two profiles over |y| <= half, sampled every step, m. */
+static double max_height_difference(const ws_profile *a, const ws_profile *b, double half, double step) {
+    double maxd = 0;
+    for (double yy = -half; yy <= half; yy += step) {
+        double za, zb;
+        ws_profile_eval(a, yy, &za, NULL, NULL);
+        ws_profile_eval(b, yy, &zb, NULL, NULL);
+        if (fabs(za - zb) > maxd) maxd = fabs(za - zb);
+    }
+    return maxd;
+}
+
+/* A wheel profile and its derived dimensions (ws_profile_wheel_checks); NULL (and a failed check)
+ * when either does not work. */
+static ws_profile *load_checked(int *ws_failed_, const char *name, ws_wheel_checks *c) {
+    ws_profile *p = load(name, WS_PROFILE_WHEEL);
+    CHECK(p != NULL);
+    if (!p) return NULL;
+    ws_error e;
+    int rc = ws_profile_wheel_checks(p, c, &e);
+    CHECK(rc == WS_OK);
+    if (rc != WS_OK) { ws_profile_free(p); return NULL; }
+    return p;
+}
+
 /* profiles.md: flange height 28.000 mm, thickness 32.5 mm at 10 mm, qR 10.794 mm. Tolerance 2e-3 mm:
  * the published values have three decimals; the spline through 0.1 mm-spaced points reproduces the
  * formulas to ~1e-6 mm (see s1002_matches_formula), so the rounding of the reference dominates. */
 TEST(s1002_derived_values) {
-    ws_profile *p = load("S1002", WS_PROFILE_WHEEL);
-    CHECK(p != NULL);
-    if (!p) return;
     ws_wheel_checks c;
-    ws_error e;
-    CHECK(ws_profile_wheel_checks(p, &c, &e) == WS_OK);
+    ws_profile *p = load_checked(ws_failed_, "S1002", &c);
+    if (!p) return;
     CHECK_NEAR(c.flange_height * 1e3, 28.000, 2e-3);
     CHECK_NEAR(c.flange_tip_y * 1e3, -55.0, 2e-2); /* a flat maximum: position known to ~0.01 mm */
     CHECK_NEAR(c.flange_thickness * 1e3, 32.5, 2e-3);
@@ -86,13 +108,7 @@ TEST(uic60_arc_joints) {
     CHECK_NEAR(dz, 0, 1e-6);
     ws_profile *g = load("uic60-gensys", WS_PROFILE_RAIL);
     if (g) { /* profiles.md: the versions differ by at most 0.043 mm in height */
-        double maxd = 0;
-        for (double yy = -36.5e-3; yy <= 36.5e-3; yy += 0.01e-3) {
-            double a, bz;
-            ws_profile_eval(p, yy, &a, NULL, NULL);
-            ws_profile_eval(g, yy, &bz, NULL, NULL);
-            if (fabs(a - bz) > maxd) maxd = fabs(a - bz);
-        }
+        double maxd = max_height_difference(p, g, 36.5e-3, 0.01e-3);
         fprintf(stderr, "UIC60 M vs GENSYS: max height difference %.4f mm\n", maxd * 1e3);
         CHECK(maxd < 0.05e-3); /* 0.043 mm published + spline/rounding slack */
     }
@@ -107,12 +123,9 @@ TEST(uic60_arc_joints) {
  * 0.1 mm points adds ~1e-6 mm; the flat tip maximum is located to ~0.01 mm only. This checks the
  * file against its own construction targets, NOT against TB/T 449, which was not available. */
 TEST(lm_approx_quoted_dimensions) {
-    ws_profile *p = load("LM-approx", WS_PROFILE_WHEEL);
-    CHECK(p != NULL);
-    if (!p) return;
     ws_wheel_checks c;
-    ws_error e;
-    CHECK(ws_profile_wheel_checks(p, &c, &e) == WS_OK);
+    ws_profile *p = load_checked(ws_failed_, "LM-approx", &c);
+    if (!p) return;
     CHECK_NEAR(c.flange_height * 1e3, 27.0, 2e-3);
     CHECK_NEAR(c.flange_thickness * 1e3, 32.0, 2e-3);
     CHECK_NEAR(c.back_y * 1e3, -70.0, 1e-9);
@@ -181,13 +194,7 @@ TEST(chn60_approx_head) {
     ws_profile_eval(p, 0, &z, &dz, &d2);
     CHECK_NEAR(d2, 1 / 0.300, 1e-2 / 0.3);
     CHECK_NEAR(dz, 0, 1e-6);
-    double maxd = 0;
-    for (double yy = -10.2e-3; yy <= 10.2e-3; yy += 0.05e-3) {
-        double a, bz;
-        ws_profile_eval(p, yy, &a, NULL, NULL);
-        ws_profile_eval(g, yy, &bz, NULL, NULL);
-        if (fabs(a - bz) > maxd) maxd = fabs(a - bz);
-    }
+    double maxd = max_height_difference(p, g, 10.2e-3, 0.05e-3);
     CHECK(maxd < 1e-9); /* 1e-6 mm: same arc, same sampling rule */
     double zc, zu;
     ws_profile_eval(p, -36.0e-3, &zc, NULL, NULL);

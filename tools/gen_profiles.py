@@ -285,6 +285,21 @@ def sample(f, lo, hi, breaks, ds=0.1, fine=0.0005):
     return clean
 
 
+# the lines every profile file's header shares
+WHEEL_AXES = [
+    "y = S: lateral from the tape circle, positive towards the field side (flange at y < 0), mm",
+    "z = F: radial offset from the tape circle, positive outward (downward on the rail), mm",
+]
+RAIL_AXES = [
+    "y: lateral from the rail centre line, positive towards the field side (gauge side y < 0), mm",
+    "z: downward from the top of the crown, mm",
+]
+
+
+def footer(kind):
+    return ["kind: " + kind, "units: mm", "", "y_mm z_mm"]
+
+
 def write(path, header, pts):
     with open(path, "w") as fp:
         for line in header:
@@ -309,13 +324,9 @@ def main():
         "benchmark file MBench_S1002_v3.prw (CONTACT, eve70a/CONTACT) to 1.6e-6 mm (profiles.md).",
         "Derived: flange height 28.000 mm (tip at y = -55), flange thickness 32.5 mm at z = 10,",
         "qR 10.794 mm; the flange back (y = -70) is 70 mm from the tape circle.",
-        "y = S: lateral from the tape circle, positive towards the field side (flange at y < 0), mm",
-        "z = F: radial offset from the tape circle, positive outward (downward on the rail), mm",
+        *WHEEL_AXES,
         "Points: every 0.1 mm of arc length plus every section breakpoint.",
-        "kind: wheel",
-        "units: mm",
-        "",
-        "y_mm z_mm",
+        *footer("wheel"),
     ], pts)
 
     pts = sample(uic60_m, -36.7870, 36.7870, [-36.0, -25.988, -10.5, 10.5, 25.988, 36.0])
@@ -329,12 +340,8 @@ def main():
         "(dy/dz = 1/20). Chosen as the default because it is the profile of the published benchmark",
         "results that wagonsim is compared against; version G (uic60-gensys) differs by <= 0.043 mm.",
         "The head below z = 30 mm is not part of the definition (never reached by contact).",
-        "y: lateral from the rail centre line, positive towards the field side (gauge side y < 0), mm",
-        "z: downward from the top of the crown, mm",
-        "kind: rail",
-        "units: mm",
-        "",
-        "y_mm z_mm",
+        *RAIL_AXES,
+        *footer("rail"),
     ], pts)
 
     R1, R2, R3, X1, X2, X3, x20, z20, x30, z30, z3end = G
@@ -348,12 +355,8 @@ def main():
         "radius through X1, the R13 centre on the R80 radius through X2; a 1:20 flank from x = 36.",
         "R80 centre (%.6f, %.6f), R13 centre (%.6f, %.6f), flank starts at z = %.6f." % (x20, z20, x30, z30, z3end),
         "The joint R13/flank is tangent only to about 0.02 deg (three-decimal breakpoints).",
-        "y: lateral from the rail centre line, positive towards the field side (gauge side y < 0), mm",
-        "z: downward from the top of the crown, mm",
-        "kind: rail",
-        "units: mm",
-        "",
-        "y_mm z_mm",
+        *RAIL_AXES,
+        *footer("rail"),
     ], pts)
 
     g = lm_geometry()
@@ -379,13 +382,9 @@ def main():
             g["T_FG"][0], g["T_FG"][1], g["T_EF"][0], g["T_EF"][1], g["T_DE"][0], g["T_DE"][1]),
         "  R100/R500 (%.4f, %.4f), R500/R220 (%.4f, %.4f), R220/1:8 (%.4f, %.4f)." % (
             g["T_AD"][0], g["T_AD"][1], g["T_AB"][0], g["T_AB"][1], g["T_BC"][0], g["T_BC"][1]),
-        "y = S: lateral from the tape circle, positive towards the field side (flange at y < 0), mm",
-        "z = F: radial offset from the tape circle, positive outward (downward on the rail), mm",
+        *WHEEL_AXES,
         "Points: every 0.1 mm of arc length plus every joint.",
-        "kind: wheel",
-        "units: mm",
-        "",
-        "y_mm z_mm",
+        *footer("wheel"),
     ], pts)
 
     x2, x20, z20, x30, z30, z3end = CNG
@@ -407,12 +406,8 @@ def main():
         "Chinese practice reportedly measures the gauge 16 mm below the rail top (not checked here);",
         "  wagonsim's --gauge is taken 14 mm below it.",
         "The head below z = 30 mm is not drawn (never reached by contact).",
-        "y: lateral from the rail centre line, positive towards the field side (gauge side y < 0), mm",
-        "z: downward from the top of the crown, mm",
-        "kind: rail",
-        "units: mm",
-        "",
-        "y_mm z_mm",
+        *RAIL_AXES,
+        *footer("rail"),
     ], pts)
 
 
