@@ -59,25 +59,3 @@ int ws_cspline_init(ws_cspline *s, const double *x, const double *y, int n) {
     }
     return 0;
 }
-
-/* The interval of x as a binary search over all knots finds it (cspline.h). */
-static int interval(const ws_cspline *s, double x) {
-    int lo;
-    double u = (x - s->bin0) * s->binv;
-    if (u >= 0 && u <= s->nbin) lo = s->bin[(int)u];
-    else if (u < 0) lo = 0;
-    else if (u > s->nbin) lo = s->n - 2;
-    else return s->n - 2; /* NaN: where the binary search ends (x[i] > x is never true) */
-    /* the bin's interval is exact up to the rounding of u: walk to x[lo] <= x < x[lo + 1] */
-    while (lo > 0 && s->x[lo] > x) lo--;
-    while (lo < s->n - 2 && s->x[lo + 1] <= x) lo++;
-    return lo;
-}
-
-void ws_cspline_eval(const ws_cspline *s, double x, double *f, double *df, double *d2f) {
-    int lo = interval(s, x);
-    double t = x - s->x[lo], b = s->b[lo], c = s->c[lo], d = s->d[lo];
-    if (f) *f = s->y[lo] + t * (b + t * (c + t * d));
-    if (df) *df = b + t * (2.0 * c + 3.0 * d * t);
-    if (d2f) *d2f = 2.0 * c + 6.0 * d * t;
-}

@@ -23,7 +23,28 @@ void ws_cspline_free(ws_cspline *s);
 
 /* Value and derivatives at x in [x[0], x[n-1]] (df, d2f may be NULL). The interval is the one
    GSL's binary search finds (x[i] <= x < x[i + 1], the last one from x[n-1] on), found from its
-   uniform bin and a walk of a knot or two: the same interval, so the same bits, in O(1). */
-void ws_cspline_eval(const ws_cspline *s, double x, double *f, double *df, double *d2f);
+   uniform bin and a walk of a knot or two: the same interval, so the same bits, in O(1). Inline:
+   the contact refinement evaluates both profiles about 30 times per wheel and step, and the call
+   (through ws_profile_eval, and its NULL checks) was a fifth of each evaluation. */
+static inline int ws_cspline_interval_(const ws_cspline *s, double x) {
+    int lo;
+    double u = (x - s->bin0) * s->binv;
+    if (u >= 0 && u <= s->nbin) lo = s->bin[(int)u];
+    else if (u < 0) lo = 0;
+    else if (u > s->nbin) lo = s->n - 2;
+    else return s->n - 2; /* NaN: where the binary search ends (x[i] > x is never true) */
+    /* the bin's interval is exact up to the rounding of u: walk to x[lo] <= x < x[lo + 1] */
+    while (lo > 0 && s->x[lo] > x) lo--;
+    while (lo < s->n - 2 && s->x[lo + 1] <= x) lo++;
+    return lo;
+}
+
+static inline void ws_cspline_eval(const ws_cspline *s, double x, double *f, double *df, double *d2f) {
+    int lo = ws_cspline_interval_(s, x);
+    double t = x - s->x[lo], b = s->b[lo], c = s->c[lo], d = s->d[lo];
+    if (f) *f = s->y[lo] + t * (b + t * (c + t * d));
+    if (df) *df = b + t * (2.0 * c + 3.0 * d * t);
+    if (d2f) *d2f = 2.0 * c + 6.0 * d * t;
+}
 
 #endif

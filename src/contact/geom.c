@@ -6,10 +6,13 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "cspline.h"
+#include "contact/cspline.h"
+#include "contact/geom_internal.h"
+#include "contact/profile_internal.h"
 
 struct ws_geom_rail {
-    ws_cspline s; /* height h(s) of the inclined rail head, track frame, m */
+    ws_cspline s;   /* height h(s) of the inclined rail head, track frame, m */
+    double ci, si;  /* cos and sin of the inclination (rail_coord) */
 };
 
 ws_geom_def ws_geom_default(void) {
@@ -109,6 +112,8 @@ int ws_geom_create(const ws_profile *wheel, const ws_profile *rail, const ws_geo
     }
     g->rail_smin = s[0];
     g->rail_smax = s[n - 1];
+    g->rp->ci = ca;
+    g->rp->si = sa;
     int bad = ws_cspline_init(&g->rp->s, s, h, n);
     free(s);
     free(h);
@@ -134,16 +139,20 @@ static void rail_eval(const ws_geom *g, double s, double *h, double *dh, double 
 /* Wheel profile point S of wheel `side` in the track frame: outward s, height z. */
 typedef struct wpose { double sig, y, cphi, sphi, zc; } wpose;
 
+/* ws_profile_eval, its table branch inline (the same spline and formulas: the same bits). */
+static inline void wheel_profile(const ws_profile *p, double S, double *f, double *df, double *d2f) {
+    if (p->shape == WS_SHAPE_TABLE && S >= p->ymin && S <= p->ymax) ws_cspline_eval(&p->sp->s, S, f, df, d2f);
+    else ws_profile_eval(p, S, f, df, d2f);
+}
+
 static void wheel_point(const ws_geom *g, const wpose *w, double S, double *s, double *z, double *F, double *dF, double *d2F) {
-    double f, df, d2f;
-    ws_profile_eval(g->wheel, S, &f, &df, &d2f);
+    double f;
+    wheel_profile(g->wheel, S, &f, dF, d2F);
     double Y = w->sig * (g->wheel_s0 + S), Z = -(g->def.r0 + f);
     double yt = w->y + Y * w->cphi - Z * w->sphi;
     *s = w->sig * yt;
     *z = w->zc + Y * w->sphi + Z * w->cphi;
     if (F) *F = f;
-    if (dF) *dF = df;
-    if (d2F) *d2F = d2f;
 }
 
 static double gap_at(const ws_geom *g, const wpose *w, double S) {
@@ -155,7 +164,7 @@ static double gap_at(const ws_geom *g, const wpose *w, double S) {
 
 /* The rail profile's own lateral coordinate of the rail point at outward s, height h (track frame). */
 static double rail_coord(const ws_geom *g, double s, double h) {
-    return (s - g->rail_s0) * cos(g->def.inclination) + (h - g->rail_h0) * sin(g->def.inclination);
+    return (s - g->rail_s0) * g->rp->ci + (h - g->rail_h0) * g->rp->si;
 }
 
 /* Fills every field of c at wheel coordinate S (gap given). */
@@ -280,17 +289,21 @@ static int newton_min(const ws_geom *g, const wpose *w, double lo, double hi, do
         double dz = w->sig * w->sphi - dF * w->cphi, d2z = -d2F * w->cphi;
         double g1 = dz - dh * ds, g2 = d2z - d2h * ds * ds - dh * d2s;
         double step = g2 > 0 ? -g1 / g2 : (g1 > 0 ? -0.1 : 0.1) * (hi - lo);
-        double Sn = fmin(fmax(*S + step, lo), hi), d = fabs(Sn - *S);
+        double Sn = *S + step;
+        Sn = Sn > lo ? Sn : lo; /* fmax, then fmin (a NaN goes to lo, as with them) */
+        Sn = Sn < hi ? Sn : hi;
+        const double d = fabs(Sn - *S);
         *S = Sn;
         if (d < 1e-10) break;
     }
     return it;
 }
 
-int ws_geom_refine(const ws_geom *g, int side, double y, double phi, double zc, double z, double lo, double hi,
-                   ws_contact *out) {
+/* ws_geom_refine and ws_geom_refine_lean_: lean fills only what the per-step lookup takes (gap, yw,
+ * delta, r, yr; yt, zt), and computes delta and yr once only, from the patch where there is one. */
+static int refine_at(const ws_geom *g, const wpose *wp, double z, double lo, double hi, ws_contact *out, int lean) {
     if (!isnan(g->knife_s) || !(lo < hi)) return -1;
-    wpose w = {side == 0 ? 1.0 : -1.0, y, cos(phi), sin(phi), zc};
+    const wpose w = *wp;
     /* the window sampled at points tied to its bounds (they move with it, so every sum below is
      * continuous in the pose); the lowest sample's bracket holds the lowest minimum */
     enum { NS = WS_GEOM_REFINE_SAMPLES };
@@ -306,8 +319,18 @@ int ws_geom_refine(const ws_geom *g, int side, double y, double phi, double zc, 
     }
     double Sm = S[best];
     int it = newton_min(g, &w, S[best > 0 ? best - 1 : 0], S[best < NS - 1 ? best + 1 : NS - 1], &Sm);
-    fill_contact(g, &w, Sm, out);
-    if (isnan(z) || !(out->gap + z < 0)) return it;
+    double ms = 0, mh = 0, mdh = 0; /* the minimum's rail point and slope (lean) */
+    if (lean) { /* fill_contact's gap, yw, r, yt, zt (the same formulas) */
+        double zm, Fm;
+        wheel_point(g, &w, Sm, &ms, &zm, &Fm, NULL, NULL);
+        rail_eval(g, ms, &mh, &mdh, NULL);
+        out->gap = zm - mh;
+        out->r = g->def.r0 + Fm;
+        out->yw = Sm;
+        out->yt = w.sig * ms;
+        out->zt = mh;
+    } else fill_contact(g, &w, Sm, out);
+    int patch = !isnan(z) && out->gap + z < 0;
     /* Penetrating: where the surfaces are nearly conformal (the gauge corner against the flange
      * root: the gap varies by a few um over mm, with several shallow minima and the um-deep kinks
      * of S1002's section joints) the interpenetration spans many samples. The contact's position,
@@ -319,37 +342,60 @@ int ws_geom_refine(const ws_geom *g, int side, double y, double phi, double zc, 
      * it and the lowest sample, so an interpenetration beyond a ridge joins as the ridge sinks, not
      * at once. The gap (the penetration for Hertz) stays the lowest minimum's. A patch too small to
      * hold a sample keeps the exact minimum. */
-    const double pm = -(out->gap + z), cut = (1 - KP_EPS) * pm;
-    double wt[NS];
-    for (int dir = -1; dir <= 1; dir += 2) {
-        double cap = INFINITY;
-        for (int i = best; i >= 0 && i < NS; i += dir) {
-            cap = fmin(cap, -(gp[i] + z) - cut);
-            wt[i] = fmax(cap, 0);
+    double W = 0, sS = 0, sF = 0, ss = 0, sh = 0, sn = 0, sc = 0;
+    if (patch) {
+        const double pm = -(out->gap + z), cut = (1 - KP_EPS) * pm;
+        double wt[NS];
+        for (int dir = -1; dir <= 1; dir += 2) {
+            double cap = INFINITY;
+            for (int i = best; i >= 0 && i < NS; i += dir) {
+                const double e = -(gp[i] + z) - cut;
+                cap = e < cap ? e : cap; /* fmin and fmax (cap is never NaN; a NaN e is skipped) */
+                wt[i] = cap > 0 ? cap : 0;
+            }
+        }
+        for (int i = 0; i < NS; i++) {
+            const double wi = wt[i];
+            if (!(wi > 0)) continue;
+            const double c = 1 / sqrt(1 + dh[i] * dh[i]);
+            W += wi;
+            sS += wi * S[i];
+            sF += wi * F[i];
+            ss += wi * sp[i];
+            sh += wi * hp[i];
+            sn += wi * dh[i] * c;
+            sc += wi * c;
         }
     }
-    double W = 0, sS = 0, sF = 0, ss = 0, sh = 0, sn = 0, sc = 0;
-    for (int i = 0; i < NS; i++) {
-        const double wi = wt[i], c = 1 / sqrt(1 + dh[i] * dh[i]);
-        if (!(wi > 0)) continue;
-        W += wi;
-        sS += wi * S[i];
-        sF += wi * F[i];
-        ss += wi * sp[i];
-        sh += wi * hp[i];
-        sn += wi * dh[i] * c;
-        sc += wi * c;
+    if (!(W > 0)) {
+        if (lean) {
+            out->delta = atan(mdh);
+            out->yr = rail_coord(g, ms, mh);
+        }
+        return it;
     }
-    if (!(W > 0)) return it;
-    const double ms = ss / W, mh = sh / W;
+    ms = ss / W;
+    mh = sh / W;
     out->yw = sS / W;
     out->r = g->def.r0 + sF / W;
     out->yt = w.sig * ms;
     out->zt = mh;
     out->yr = rail_coord(g, ms, mh);
     out->delta = atan2(sn, sc);
-    out->gap_n = out->gap * cos(out->delta);
+    if (!lean) out->gap_n = out->gap * cos(out->delta);
     return it;
+}
+
+int ws_geom_refine(const ws_geom *g, int side, double y, double phi, double zc, double z, double lo, double hi,
+                   ws_contact *out) {
+    const wpose w = {side == 0 ? 1.0 : -1.0, y, cos(phi), sin(phi), zc};
+    return refine_at(g, &w, z, lo, hi, out, 0);
+}
+
+int ws_geom_refine_lean_(const ws_geom *g, int side, double y, double cphi, double sphi, double zc, double z, double lo,
+                         double hi, ws_contact *out) {
+    const wpose w = {side == 0 ? 1.0 : -1.0, y, cphi, sphi, zc};
+    return refine_at(g, &w, z, lo, hi, out, 1);
 }
 
 /* Lowest gap of each wheel at height zc = 0; the rigid solution makes them equal. */

@@ -6,20 +6,15 @@
 #include <errno.h>
 #include <math.h>
 
-#include "cspline.h"
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 #include <strings.h>
 #include <unistd.h>
 
-
-#include "wagonsim/scenario.h"
+#include "contact/profile_internal.h"
 #include "core/text.h"
-
-struct ws_profile_spline {
-    ws_cspline s; /* natural cubic spline z(y): C2, so curvature is continuous (Hertz needs it) */
-};
+#include "wagonsim/scenario.h"
 
 #define MAX_POINTS 200000
 

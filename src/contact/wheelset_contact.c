@@ -11,6 +11,7 @@
 #include <string.h>
 
 #include "contact/creep_internal.h"
+#include "contact/geom_internal.h"
 #include "contact/wsc_internal.h"
 #include "wagonsim/creep.h"
 #include "wagonsim/hertz.h"
@@ -366,7 +367,7 @@ static int lookup(const ws_wsc_model *m, double u, double rho, double br[MAXB][N
  * (A, B, Hertz and Kalker coefficients) and the ridge stay interpolated (they vary slowly). */
 static void refine(const ws_wsc_model *m, double u, double rho, double z, double br[MAXB][NF], const double W[MAXB], int nb) {
     const ws_profile *wp = m->g->wheel;
-    double yw[MAXB];
+    double yw[MAXB], cr = NAN, sr = NAN; /* cos, sin of the roll: once per wheel, when refined */
     for (int k = 0; k < nb; k++) yw[k] = br[k][F_YW];
     for (int k = 0; k < nb; k++) {
         double t = (fabs(br[k][F_DELTA]) - REFINE_D0) / (REFINE_D1 - REFINE_D0);
@@ -382,7 +383,11 @@ static void refine(const ws_wsc_model *m, double u, double rho, double z, double
             if (yw[q] > yw[k] && mid + out < hi) hi = mid + out;
         }
         ws_contact c;
-        if (ws_geom_refine(m->g, 0, u, rho, m->g->def.r0, z, lo, hi, &c) < 0) continue;
+        if (isnan(cr)) {
+            cr = cos(rho);
+            sr = sin(rho);
+        }
+        if (ws_geom_refine_lean_(m->g, 0, u, cr, sr, m->g->def.r0, z, lo, hi, &c) < 0) continue;
         double *v = br[k];
         v[F_GAP] += w * (c.gap - v[F_GAP]);
         v[F_YW] += w * (c.yw - v[F_YW]);
@@ -488,7 +493,9 @@ int ws_wsc_eval_law(const ws_wsc_model *m, int creep, const ws_wsc_state *s, ws_
     const double w[3] = {s->spin * ax[0] + s->wroll, s->spin * ax[1], s->spin * ax[2] + s->wyaw};
     const double V = fabs(s->vx) > p->vmin ? fabs(s->vx) : p->vmin;
     const double tpsi = tan(s->yaw);
-    memset(out, 0, sizeof *out);
+    /* out zeroed as by a memset: its points beyond n below, every field of the others is set */
+    out->F[0] = out->F[1] = out->F[2] = 0;
+    out->M[0] = out->M[1] = out->M[2] = 0;
     for (int side = 0; side < 2; side++) {
         double sig = side == 0 ? 1.0 : -1.0, br[MAXB][NF], W[MAXB];
         double u = sig * s->y, rho = sig * s->roll, z = s->z; /* outward shift and roll, height */
@@ -513,10 +520,11 @@ int ws_wsc_eval_law(const ws_wsc_model *m, int creep, const ws_wsc_state *s, ws_
            ridge only (the ridge rule, wheelset_contact.h), so a minimum born inside a penetrating
            region starts at zero force. */
         int idx[MAXB], np = 0;
-        double pen[MAXB], Nw[MAXB];
+        double pen[MAXB], Nw[MAXB], cdel[MAXB]; /* cdel: cos(delta), for the point's frame too */
         ridge_pen(br, W, nb, z, pen);
         for (int k = 0; k < nb; k++) {
-            pen[k] *= cos(br[k][F_DELTA]);
+            cdel[k] = cos(br[k][F_DELTA]);
+            pen[k] *= cdel[k];
             if (pen[k] > 0)
                 Nw[k] = W[k] * (pen[k] / br[k][F_CD]) * sqrt(pen[k] / br[k][F_CD]); /* the branch's faded normal force */
             else if (pen[k] > -s->spec_gap && W[k] > 0 && s->spec_N > 0)
@@ -529,10 +537,11 @@ int ws_wsc_eval_law(const ws_wsc_model *m, int creep, const ws_wsc_state *s, ws_
         }
         if (np > WS_WSC_MAX_POINTS) np = WS_WSC_MAX_POINTS;
         out->n[side] = np;
+        if (np < WS_WSC_MAX_POINTS) memset(&out->p[side][np], 0, (WS_WSC_MAX_POINTS - np) * sizeof out->p[side][0]);
         for (int q = 0; q < np; q++) {
             const double *v = br[idx[q]], Wk = W[idx[q]];
             ws_wsc_point *P = &out->p[side][q];
-            double d = v[F_DELTA], sd = sin(d), cd = cos(d), r = v[F_R];
+            double d = v[F_DELTA], sd = sin(d), cd = cdel[idx[q]], r = v[F_R];
             P->pen = pen[idx[q]];
             P->delta = d;
             P->r = r;

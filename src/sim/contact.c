@@ -378,7 +378,8 @@ int ws_wheel_rail(const ws_model *m, ws_data *d, int i) {
             double kc, depth;
             /* compliant rails: the rail's spring along the normal in series with Hertz; the joint
                takes the pair's secant and their whole approach (its force N now) */
-            const double sd = sin(c->delta), crn = m->rail_cmp * sd * sd;
+            /* sin(delta), exactly: the normal is (0, -sig sin delta, cos delta) (wheelset_contact.h) */
+            const double sd = side == 0 ? -c->n[1] : c->n[1], crn = m->rail_cmp * sd * sd;
             const double kt = crn > 0 ? 1.0 / (1.0 / c->kn + crn) : c->kn; /* tangent (speculative: at the reference load) */
             if (!spec) {
                 kc = crn > 0 ? c->N / (c->pen + crn * c->N) : c->N / c->pen;
