@@ -407,7 +407,10 @@ int ws_wheel_rail(const ws_model *m, ws_data *d, int i) {
             double sat = !spec && flin > 1e-9 * c->N ? fmin(1.0, fl / flin) : 1.0;
             double f1 = sat * c->f11, f2 = sat * c->f22;
             dContact ct;
-            memset(&ct, 0, sizeof ct);
+            if (d->wheel_lcp) { /* its rows take mode, depth, motionN and the slips only (below) */
+                ct.geom.depth = 0;
+                ct.surface.motionN = 0;
+            } else memset(&ct, 0, sizeof ct);
             ct.surface.mode = dContactFDir1 | dContactSlip1 | dContactSlip2 | dContactSoftERP | dContactSoftCFM | dContactApprox1;
             ct.surface.mu = m->mu;
             ct.surface.soft_erp = erp;

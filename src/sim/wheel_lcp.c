@@ -73,9 +73,16 @@ static int solve_free(int nf, const int *idx, double A[][WL_MAX], const double *
  * products in the same order from each entry as the dot-product form. */
 static int solve_lead(int k, double A[][WL_MAX], const double *b, double *y) {
     double L[WL_MAX][WL_MAX], id[WL_MAX], col[WL_MAX];
-    for (int a = 0; a < k; a++)
-        for (int c = 0; c <= a; c++) L[a][c] = A[a][c];
-    for (int c = 0; c < k; c++) {
+    /* the first column reads A itself (its update writes the first values of L: no copy of A) */
+    if (!(A[0][0] > 0)) return -1;
+    L[0][0] = sqrt(A[0][0]);
+    id[0] = 1.0 / L[0][0];
+    for (int a = 1; a < k; a++) col[a] = L[a][0] = A[a][0] * id[0];
+    for (int a = 1; a < k; a++) {
+        const double lac = col[a];
+        for (int q = 1; q <= a; q++) L[a][q] = A[a][q] - lac * col[q];
+    }
+    for (int c = 1; c < k; c++) {
         const double v = L[c][c];
         if (!(v > 0)) return -1;
         L[c][c] = sqrt(v);

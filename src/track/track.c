@@ -301,11 +301,16 @@ static int project(const ws_track *t, double x, double y, double s_guess, const 
             if (ds > cap) ds = cap;
             if (ds < -cap) ds = -cap;
         }
+        const double s0 = si;
         si += ds;
         if (fabs(ds) <= 1e-11 * (1.0 + fabs(si))) {
-            ws_track_at(t, si, &p);
-            ch = cos(p.heading);
-            sh = sin(p.heading);
+            /* the point at the converged si; where the step was below si's rounding (a tangent:
+               Newton is exact there) it is the one just evaluated, bit for bit */
+            if (si != s0 || (it == 0 && from)) {
+                ws_track_at(t, si, &p);
+                ch = cos(p.heading);
+                sh = sin(p.heading);
+            }
             *s = si;
             *lateral = -(x - p.x) * sh + (y - p.y) * ch;
             if (tp) *tp = p;
