@@ -155,6 +155,35 @@ TEST(rail_yield_is_its_wheels_shift) {
     done(m, w, r);
 }
 
+/* One wheel re-evaluated against its moved rail (ws_wsc_eval_wheel, compliant rails' iteration)
+ * gives the bits of a whole evaluation at the new yields: the moved wheel's points, the other's kept,
+ * the resultant summed in the same order. Exact (memcmp): the same operations on the same inputs.
+ * Poses on the tread and on the flange (both wheels loaded, one on its flange). */
+TEST(one_wheel_evaluation_equals_the_whole) {
+    ws_profile *w, *r;
+    ws_wsc_model *m = make("s1002", "uic60", 0.012, WS_CREEP_POLACH, &w, &r);
+    CHECK(m != NULL);
+    if (!m) return;
+    const ws_geom *g = ws_wsc_get_geom(m);
+    const double ys[] = {1e-3, 7.0e-3};
+    for (int i = 0; i < 2; i++)
+        for (int side = 0; side < 2; side++) {
+            ws_rigid rig;
+            ws_error e;
+            CHECK(ws_geom_rigid(g, ys[i], &rig, &e) == WS_OK);
+            ws_wsc_state s = {.y = ys[i], .z = rig.zc - 0.46 - 3e-5, .roll = rig.roll, .yaw = 2e-3, .vx = 20,
+                              .spin = 20 / 0.46, .vy = 0.01, .rail_dy = {0.2e-3, 0.1e-3}, .spec_gap = 1e-3, .spec_N = 5e4};
+            ws_wsc_result whole, part;
+            ws_wsc_eval(m, &s, &part);
+            s.rail_dy[side] += 0.05e-3; /* the one rail moves on */
+            ws_wsc_eval(m, &s, &whole);
+            ws_wsc_eval_wheel(m, &s, side, &part);
+            CHECK(whole.n[0] > 0 && whole.n[1] > 0);
+            CHECK(memcmp(&whole, &part, sizeof whole) == 0);
+        }
+    done(m, w, r);
+}
+
 /* At a table node the normal force is Hertz from the approach with the node's own A, B (ws_hertz_shape
  * recomputed here): 1e-9 relative (the same formulas, rounding only). kn = 1.5 N / pen exactly. */
 TEST(normal_force_is_hertz) {

@@ -171,6 +171,12 @@ int ws_wsc_eval(const ws_wsc_model *m, const ws_wsc_state *s, ws_wsc_result *out
    e.g. to compare laws on one table (wagonsim bench contact). */
 int ws_wsc_eval_law(const ws_wsc_model *m, int creep, const ws_wsc_state *s, ws_wsc_result *out);
 
+/* ws_wsc_eval of one wheel (side 0 the left, 1 the right) of a result out that holds both: that
+   wheel's points afresh, the other's kept, the resultant F, M of both. For an iteration that moves
+   one wheel's rail only (compliant rails); the same bits as ws_wsc_eval of the whole state.
+   Returns WS_OK, or WS_WSC_CLAMPED where that wheel's lookup used the table's edge. */
+int ws_wsc_eval_wheel(const ws_wsc_model *m, const ws_wsc_state *s, int side, ws_wsc_result *out);
+
 /* The interpolated geometry of one wheel at (y, roll) with z = 0 (for tests and the error
    measurement): the cell's branches (the union of its corners' minima), largest weight first, at
    most WS_GEOM_MAX_CONTACTS, as ws_contact (gap, delta, r, yw, yr, A, B; yt/zt/curvatures not

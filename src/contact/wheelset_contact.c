@@ -476,11 +476,10 @@ static void cross(const double a[3], const double b[3], double c[3]) {
 
 static double dot(const double a[3], const double b[3]) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
 
-int ws_wsc_eval(const ws_wsc_model *m, const ws_wsc_state *s, ws_wsc_result *out) {
-    return ws_wsc_eval_law(m, m->p.creep, s, out);
-}
-
-int ws_wsc_eval_law(const ws_wsc_model *m, int creep, const ws_wsc_state *s, ws_wsc_result *out) {
+/* The wheels in the mask (bit 0 the left, bit 1 the right) afresh, the others' points kept from
+   out; then the wheelset's resultant from both wheels' points, in the same order either way. out
+   ends as if zeroed first: a wheel's points beyond its n are zeroed, every field of the others set. */
+static int eval_wheels(const ws_wsc_model *m, int creep, const ws_wsc_state *s, int mask, ws_wsc_result *out) {
     const ws_wsc_params *p = &m->p;
     int clamped = 0;
     double cy = cos(s->yaw), sy = sin(s->yaw), cr = cos(s->roll), sr = sin(s->roll);
@@ -493,10 +492,8 @@ int ws_wsc_eval_law(const ws_wsc_model *m, int creep, const ws_wsc_state *s, ws_
     const double w[3] = {s->spin * ax[0] + s->wroll, s->spin * ax[1], s->spin * ax[2] + s->wyaw};
     const double V = fabs(s->vx) > p->vmin ? fabs(s->vx) : p->vmin;
     const double tpsi = tan(s->yaw);
-    /* out zeroed as by a memset: its points beyond n below, every field of the others is set */
-    out->F[0] = out->F[1] = out->F[2] = 0;
-    out->M[0] = out->M[1] = out->M[2] = 0;
     for (int side = 0; side < 2; side++) {
+        if (!(mask >> side & 1)) continue;
         double sig = side == 0 ? 1.0 : -1.0, br[MAXB][NF], W[MAXB];
         double u = sig * s->y, rho = sig * s->roll, z = s->z; /* outward shift and roll, height */
         const double off = 0.5 * s->gauge_dev + s->rail_dy[side]; /* this wheel's rail, outwards, m */
@@ -597,14 +594,31 @@ int ws_wsc_eval_law(const ws_wsc_model *m, int creep, const ws_wsc_state *s, ws_
             P->f11 = Wk * p->G * P->a * P->b * c[0];
             P->f22 = Wk * p->G * P->a * P->b * c[1];
             P->f23 = Wk * p->G * P->a * P->b * sqrt(P->a * P->b) * c[2];
-            for (int k = 0; k < 3; k++) {
-                P->F[k] = N * P->n[k] + co.Fx * P->t1[k] + co.Fy * P->t2[k];
-                out->F[k] += P->F[k];
-            }
-            double mom[3];
-            cross(P->pos, P->F, mom);
-            for (int k = 0; k < 3; k++) out->M[k] += mom[k] + co.Mz * P->n[k];
+            for (int k = 0; k < 3; k++) P->F[k] = N * P->n[k] + co.Fx * P->t1[k] + co.Fy * P->t2[k];
         }
     }
+    for (int k = 0; k < 3; k++) out->F[k] = out->M[k] = 0;
+    for (int side = 0; side < 2; side++)
+        for (int q = 0; q < out->n[side]; q++) {
+            const ws_wsc_point *P = &out->p[side][q];
+            double mom[3];
+            cross(P->pos, P->F, mom);
+            for (int k = 0; k < 3; k++) {
+                out->F[k] += P->F[k];
+                out->M[k] += mom[k] + P->Mz * P->n[k];
+            }
+        }
     return clamped ? WS_WSC_CLAMPED : WS_OK;
+}
+
+int ws_wsc_eval(const ws_wsc_model *m, const ws_wsc_state *s, ws_wsc_result *out) {
+    return eval_wheels(m, m->p.creep, s, 3, out);
+}
+
+int ws_wsc_eval_law(const ws_wsc_model *m, int creep, const ws_wsc_state *s, ws_wsc_result *out) {
+    return eval_wheels(m, creep, s, 3, out);
+}
+
+int ws_wsc_eval_wheel(const ws_wsc_model *m, const ws_wsc_state *s, int side, ws_wsc_result *out) {
+    return eval_wheels(m, m->p.creep, s, 1 << (side != 0), out);
 }

@@ -105,7 +105,7 @@ static void left_rail(const ws_model *m, ws_data *d, int i, double s, const ws_w
  * the rail at dr (the lookup's outward offset). They fall as dr grows (g's slope at least
  * k + c/h) except where the contact lookup jumps between two minima of the gap (a gauge corner's
  * secondary point: Sum N sin delta can step by 30 kN within 0.02 um of dr, and rise between the
- * steps). Newton, then the secant, inside a bracket; one contact evaluation per iteration; done
+ * steps). Newton, then the secant, inside a bracket; one evaluation of the wheel per iteration; done
  * when |g| <= RAIL_FTOL, or when the bracket has closed on such a step (no root: counted as a jump,
  * ws_step_cost). q is ODE's from the last step (its implicit creep forces; the law's start-of-step
  * prediction differs). The contact joints then have the series stiffness of Hertz and the rail
@@ -130,19 +130,23 @@ static int rail_solve(const ws_model *m, ws_data *d, int i, ws_wsc_state *st, co
     double *dr = d->rail_dy[i], dr0[2] = {dr[0], dr[1]}; /* from where the last step left it */
     double lo[2] = {-INFINITY, -INFINITY}, hi[2] = {INFINITY, INFINITY}; /* g < 0 below lo, > 0 above hi */
     double xp[2] = {NAN, NAN}, gp[2] = {NAN, NAN}; /* the last iterate and its g */
-    int rc = WS_OK, it = 0, jump = 0, done = 0;
+    int rcs[2] = {WS_OK, WS_OK}, it = 0, jump[2] = {0, 0}, done[2] = {0, 0};
     for (;; it++) {
-        st->rail_dy[0] = dr[0];
-        st->rail_dy[1] = dr[1];
-        rc = ws_wsc_eval(m->wsc, st, r);
-        if (d->timing) d->cost.contact_evals += 2;
-        if (rc != WS_OK && rc != WS_WSC_CLAMPED) return rc;
-        /* both wheels iterate until both have converged: a wagon's mirror symmetry (a centred
-           wheelset between mirror-image rails) then holds to rounding, not to the tolerance */
-        double nx[2];
-        done = 1;
-        jump = 0;
+        /* a wheel whose rail has its balance keeps its evaluation: its rail stays, so a new one
+           would give the same bits (ws_wsc_eval_wheel: the other wheel's points are kept) */
+        for (int side = 0; side < 2; side++) st->rail_dy[side] = dr[side];
+        if (it == 0) rcs[0] = rcs[1] = ws_wsc_eval(m->wsc, st, r);
+        else
+            for (int side = 0; side < 2; side++)
+                if (!done[side]) rcs[side] = ws_wsc_eval_wheel(m->wsc, st, side, r);
         for (int side = 0; side < 2; side++) {
+            if (done[side]) continue;
+            if (d->timing) d->cost.contact_evals++;
+            if (rcs[side] != WS_OK && rcs[side] != WS_WSC_CLAMPED) return rcs[side];
+        }
+        double nx[2] = {dr[0], dr[1]};
+        for (int side = 0; side < 2; side++) {
+            if (done[side]) continue;
             double push = 0, kl = 0, kn = 0;
             for (int k = 0; k < r->n[side]; k++) {
                 const ws_wsc_point *c = &r->p[side][k];
@@ -158,16 +162,14 @@ static int rail_solve(const ws_model *m, ws_data *d, int i, ws_wsc_state *st, co
                          d->t, i + 1, side == 0 ? "left" : "right");
                 return WS_ERUN;
             }
-            if (fabs(g) <= RAIL_FTOL) { nx[side] = dr[side]; continue; }
+            if (fabs(g) <= RAIL_FTOL) { done[side] = 1; continue; }
             if (g < 0) lo[side] = dr[side]; else hi[side] = dr[side];
             /* a bracket closed to what moves the forces by less than RAIL_FTOL, with no root in it:
                the lookup's jump between two minima; the rail stays at the bracket's end it has */
             if (isfinite(lo[side]) && isfinite(hi[side]) && (hi[side] - lo[side]) * (kn + kc) <= RAIL_FTOL) {
-                nx[side] = dr[side];
-                jump = 1;
+                done[side] = jump[side] = 1;
                 continue;
             }
-            done = 0;
             /* Newton on the first iterate, then the secant (where the load passes between a wheel's
                two points, g is steeper than its points' stiffness says, and Newton's steps
                alternate about the root), never flatter than kc, and inside the bracket */
@@ -182,13 +184,14 @@ static int rail_solve(const ws_model *m, ws_data *d, int i, ws_wsc_state *st, co
             if (!(nx[side] > lo[side] && nx[side] < hi[side]) && isfinite(lo[side]) && isfinite(hi[side]))
                 nx[side] = 0.5 * (lo[side] + hi[side]);
         }
-        if (done || it + 1 >= RAIL_ITER) break; /* the evaluation at dr stands: r, the joints and dr agree */
+        if ((done[0] && done[1]) || it + 1 >= RAIL_ITER) break; /* the evaluation at dr stands: r, the joints and dr agree */
         dr[0] = nx[0];
         dr[1] = nx[1];
     }
+    const int rc = rcs[0] != WS_OK ? rcs[0] : rcs[1];
     if (d->timing) {
-        d->cost.rail_jumps += jump;
-        d->cost.rail_unsolved += !done;
+        d->cost.rail_jumps += jump[0] || jump[1];
+        d->cost.rail_unsolved += !(done[0] && done[1]);
     }
     return rc;
 }
