@@ -121,6 +121,7 @@ struct ws_data {
     double last_delta[4][2];            /* each wheel's largest contact angle under load in the last step, rad */
     double rail_dy[4][2];               /* each rail's lateral yield under each wheelset, outwards, m (compliant
                                            rails: track.rail_ky; 0 on rigid ones) */
+    double rail_dy_last[4][2];          /* the same a step earlier, m (rail_solve's predictor) */
     double flange_s[4][2];              /* arc length where each wheel was last on its flange (-inf: never), m */
     double flange_delta[4][2];          /* its contact angle there, rad */
     double flange_qp[4][2];             /* its largest Q/P while on the flange within WS_FLANGE_MEMORY, 1 */
