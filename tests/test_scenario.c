@@ -214,16 +214,18 @@ TEST(invalid_utf8_and_control_bytes_refused) {
     CHECK_STR_CONTAINS(e.msg, "x.yaml: empty file");
 }
 
-/* The default step follows the track (docs/track.md): 2 ms on design track, 1 ms on irregular
- * track (flange impacts; compliant rails too), a step the user gives is kept, and a default step
- * follows a later change of the track, as a sweep's axis makes it. Exact values (they are set). */
+/* The defaults that follow the track (docs/track.md): rigid rails and a 2 ms step on design track;
+ * on irregular track compliant rails (WS_RAIL_KY_IRREGULAR) and 1 ms; 1 ms on compliant rails of
+ * any track. A value the user gives is kept, and a default follows a later change of the track that
+ * makes it irregular, as a sweep's axis does, and stays through a scale of 0 (one model over a sweep
+ * of the scale). Exact values (they are set, not computed). */
 TEST(default_step_follows_the_track) {
     ws_error e;
     const char *irr[] = {"track.irregularity.spectrum=fra-5", "track.rail_ky=32MN/m", "run.dt=0.8ms"};
     CHECK(ws_scenario_load("scenarios/default.yaml", NULL, 0, &S, &e) == WS_OK);
-    CHECK(S.dt == 2e-3);
+    CHECK(S.dt == 2e-3 && isinf(S.rail_ky));
     CHECK(ws_scenario_load("scenarios/default.yaml", irr, 1, &S, &e) == WS_OK);
-    CHECK(S.dt == 1e-3);
+    CHECK(S.dt == 1e-3 && S.rail_ky == WS_RAIL_KY_IRREGULAR);
     CHECK(ws_scenario_load("scenarios/default.yaml", irr, 2, &S, &e) == WS_OK);
     CHECK(S.dt == 1e-3);
     char *txt = NULL;
@@ -236,9 +238,15 @@ TEST(default_step_follows_the_track) {
     CHECK(ws_scenario_load("scenarios/default.yaml", irr, 3, &S, &e) == WS_OK);
     CHECK(S.dt == 0.8e-3);
     CHECK(ws_scenario_load("scenarios/default.yaml", irr + 1, 1, &S, &e) == WS_OK); /* compliant, design track */
-    CHECK(S.dt == 2e-3);
-    /* a sweep's axis turns the irregularity on over a design-track base: the default step follows */
+    CHECK(S.dt == 1e-3 && S.rail_ky == 32e6);
+    const char *rigid[] = {"track.irregularity.spectrum=fra-5", "track.rail_ky=inf"}; /* rigid rails kept */
+    CHECK(ws_scenario_load("scenarios/default.yaml", rigid, 2, &S, &e) == WS_OK);
+    CHECK(S.dt == 1e-3 && isinf(S.rail_ky));
+    /* a sweep's axis turns the irregularity on over a design-track base: the defaults follow */
     CHECK(ws_scenario_load("scenarios/default.yaml", NULL, 0, &S, &e) == WS_OK);
     CHECK(ws_scenario_set(&S, "track.irregularity.spectrum", "fra-5", "--axis", &e) == WS_OK);
-    CHECK(S.dt == 1e-3);
+    CHECK(S.dt == 1e-3 && S.rail_ky == WS_RAIL_KY_IRREGULAR);
+    /* a scale axis through 0 keeps them: one model over the sweep */
+    CHECK(ws_scenario_set(&S, "track.irregularity.scale", "0", "--axis", &e) == WS_OK);
+    CHECK(S.dt == 1e-3 && S.rail_ky == WS_RAIL_KY_IRREGULAR);
 }

@@ -103,7 +103,8 @@ static const char *tmp_path(const char *name) {
  * is 1 within 0.05 (the limit cycle is uncorrelated with the 120 m wave: its projection over the
  * ~25 cycles of the window is below (1/4)/sqrt(25)); (2) averaged over one limit-cycle wavelength
  * (19 m, which also averages the alignment: both sides alike), y is the alignment within 0.4 mm
- * (10 % of the amplitude). Measured: gains 0.9995-1.0049, averages within 0.043-0.058 mm (rigid
+ * (10 % of the amplitude). Measured on the irregular track's default compliant rails: gains
+ * 0.9998-1.0114, averages within 0.002-0.043 mm (rigid rails: 0.9995-1.0049, 0.043-0.058 mm; rigid
  * carbody, before issue 8: 1.000-1.009, 0.04-0.13 mm). */
 TEST(wheelset_follows_long_alignment) {
     const double L = 600.0;
@@ -150,7 +151,8 @@ TEST(wheelset_follows_long_alignment) {
  * leading and trailing wheelsets, which cancel in the mean and which Eqs. 1-14 do not have. Check:
  * the least-squares gain of the mean UN on UN_qs is 1 within 0.1 (the real suspension's carbody
  * roll on its spring nests moves its centre of gravity further to the low side than the
- * quasi-static balance has it; measured 1.07), and UN_qs itself is non-trivial (> 0.04 at 30 mm). */
+ * quasi-static balance has it; measured 1.059 on the default compliant rails, 1.07 on rigid ones),
+ * and UN_qs itself is non-trivial (> 0.04 at 30 mm). */
 TEST(cross_level_acts_as_slow_cant) {
     const double L = 800.0;
     const char *p = tmp_path("cross.csv");
@@ -192,14 +194,19 @@ TEST(cross_level_acts_as_slow_cant) {
  * rounding asymmetry: measured |y| 1.5e-14 m with the rigid carbody, 1e-8 m (the same in Release
  * and Debug+ASan) since the carbody twists (issue 8), and 6.7 um of contact-point asymmetry (the
  * S1002/UIC60 contact jump at y ~ 0 magnifies y). Tolerances: |y| < 10 um (1/400 of the gauge wave), contact asymmetry < 0.1 mm (1 %
- * of the 14 mm shift), |UN| < 1e-3. */
+ * of the 14 mm shift), |UN| < 1e-3. On rigid rails (given: irregular track's default is compliant):
+ * compliant rails balance each wheel's rail to a tolerance, not to rounding. On them (the default):
+ * |UN| < 0.01, what the two rails' balance tolerance (300 N, +-2.7 um of yield) allows at the contact
+ * jump (a smooth 10 um alignment on rigid rails gives 0.019); measured 0.0029 (105 um of contact
+ * asymmetry, |y| 0.23 um); 0.15 when each step's rail stayed where its iteration stopped (the damper
+ * carried that tolerance on as ~9 um of jitter: contact.c, rail_close). */
 TEST(gauge_only_changes_contact_geometry) {
     const double L = 300.0;
     const char *p = tmp_path("gauge.csv");
     write_geometry(p, L, zero, zero, zero, gauge_wave);
     static ws_scenario s;
     rec r = {0}, r0 = {0};
-    CHECK(run_geom(p, L, &r, &s) == WS_OK);
+    CHECK(run_geom_ex(p, L, "19m/s", "track.rail_ky=inf", &r, &s, NULL, 0) == WS_OK);
     CHECK(run_geom(NULL, L, &r0, &s) == WS_OK);
     double ymax = 0, dyc = 0, asym = 0, dP = 0;
     for (int k = 0; k < r.n && k < r0.n; k++) {
@@ -217,6 +224,16 @@ TEST(gauge_only_changes_contact_geometry) {
     CHECK(dyc > 0.25 * GA_G / 2);
     CHECK(asym < 1e-4);
     CHECK(dP < 1e-3);
+    rec rc = {0};
+    CHECK(run_geom(p, L, &rc, &s) == WS_OK);
+    CHECK(s.rail_ky == WS_RAIL_KY_IRREGULAR);
+    double dPc = 0;
+    for (int k = 0; k < rc.n; k++)
+        for (int i = 0; rc.x[k].s >= 60 && i < 4; i++)
+            dPc = fmax(dPc, fabs(rc.x[k].P[i][0] - rc.x[k].P[i][1]) / (rc.x[k].P[i][0] + rc.x[k].P[i][1]));
+    fprintf(stderr, "compliant rails: |UN| %.2g\n", dPc);
+    CHECK(dPc < 0.01);
+    free(rc.x);
     free(r.x);
     free(r0.x);
     unlink(p);
@@ -247,7 +264,7 @@ TEST(gauge_pinch_spreads_compliant_rails) {
     rec r = {0}, rr = {0};
     char cause[64] = "";
     CHECK(run_geom_ex(p, L, "12m/s", "track.rail_ky=" PI_K, &r, &s, cause, sizeof cause) == WS_OK);
-    CHECK(run_geom_ex(p, L, "12m/s", NULL, &rr, &s, cause, sizeof cause) == WS_ERUN); /* rigid rails, the default */
+    CHECK(run_geom_ex(p, L, "12m/s", "track.rail_ky=inf", &rr, &s, cause, sizeof cause) == WS_ERUN); /* rigid rails */
     CHECK(strcmp(cause, "gauge pinch") == 0);
     static ws_scenario c;
     const char *kset[] = {"track.rail_ky=" PI_K};

@@ -135,9 +135,11 @@ TEST(irregularity_axes_apply) {
         CHECK(strcmp(res[2], res[3]) != 0);
         /* scale 0 equals design track: the same case without any irregularity */
         static ws_scenario d;
-        /* at the step the irregular base runs at (1 ms: src/input/scenario.c), which every case keeps */
-        const char *dsets[] = {"track.tangent=20m", "track.transition=40m", "track.curve=50m", "speed=20m/s", "run.dt=1ms"};
-        CHECK(ws_scenario_load(WS_SOURCE_DIR "/scenarios/default.yaml", dsets, 5, &d, &e) == WS_OK);
+        /* with the step and rails the irregular base runs with (1 ms, 32 MN/m: src/input/scenario.c),
+           which every case keeps */
+        const char *dsets[] = {"track.tangent=20m", "track.transition=40m", "track.curve=50m", "speed=20m/s", "run.dt=1ms",
+                               "track.rail_ky=32MN/m"};
+        CHECK(ws_scenario_load(WS_SOURCE_DIR "/scenarios/default.yaml", dsets, 6, &d, &e) == WS_OK);
         ws_sweep_axis dx;
         CHECK(ws_sweep_axis_parse(&d, "track.irregularity.scale=0,1", &dx, &e) == WS_OK); /* no spectrum: scale does nothing */
         char d2[] = "/tmp/ws_swsim_XXXXXX";

@@ -15,6 +15,9 @@
 #define WS_NAME_MAX 256     /* bytes for names and paths */
 #define WS_MAX_SECTIONS 32  /* track sections in an explicit list */
 #define WS_MAX_FIELDS 192   /* schema entries (origins are kept per entry) */
+/* track.rail_ky's default on irregular track, N/m: a point load on a 60 kg/m rail on its fasteners'
+   elastic foundation (docs/track.md, "Lateral rail compliance": [NS] as a whole, derived) */
+#define WS_RAIL_KY_IRREGULAR 32e6
 
 /* Inertia about a body's own gravity centre, principal axes along the body axes. */
 typedef struct ws_inertia {
@@ -131,7 +134,8 @@ typedef struct ws_scenario {
     int direction;            /* WS_DIR_LEFT or WS_DIR_RIGHT: the way the curve turns */
     double gauge;             /* track gauge, m */
     char rail_profile[WS_NAME_MAX]; /* rail profile name or file */
-    double rail_ky;           /* lateral stiffness of each rail under one wheel, N/m (inf: rigid) */
+    double rail_ky;           /* lateral stiffness of each rail under one wheel, N/m (inf: rigid; the
+                                 default: inf on design track, WS_RAIL_KY_IRREGULAR on irregular) */
     double rail_cy;           /* lateral damping of each rail under one wheel, N s/m (with a finite rail_ky) */
     double inclination;       /* rail inclination (cant of the rail towards the track centre), rad */
     double tangent_length;    /* shorthand track: tangent before the transition, m */

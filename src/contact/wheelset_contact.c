@@ -597,18 +597,22 @@ static int eval_wheels(const ws_wsc_model *m, int creep, const ws_wsc_state *s, 
             for (int k = 0; k < 3; k++) P->F[k] = N * P->n[k] + co.Fx * P->t1[k] + co.Fy * P->t2[k];
         }
     }
-    for (int k = 0; k < 3; k++) out->F[k] = out->M[k] = 0;
+    ws_wsc_resultant(out);
+    return clamped ? WS_WSC_CLAMPED : WS_OK;
+}
+
+void ws_wsc_resultant(ws_wsc_result *r) {
+    for (int k = 0; k < 3; k++) r->F[k] = r->M[k] = 0;
     for (int side = 0; side < 2; side++)
-        for (int q = 0; q < out->n[side]; q++) {
-            const ws_wsc_point *P = &out->p[side][q];
+        for (int q = 0; q < r->n[side]; q++) {
+            const ws_wsc_point *P = &r->p[side][q];
             double mom[3];
             cross(P->pos, P->F, mom);
             for (int k = 0; k < 3; k++) {
-                out->F[k] += P->F[k];
-                out->M[k] += mom[k] + P->Mz * P->n[k];
+                r->F[k] += P->F[k];
+                r->M[k] += mom[k] + P->Mz * P->n[k];
             }
         }
-    return clamped ? WS_WSC_CLAMPED : WS_OK;
 }
 
 int ws_wsc_eval(const ws_wsc_model *m, const ws_wsc_state *s, ws_wsc_result *out) {

@@ -104,7 +104,7 @@ static const field FIELDS[] = {
     {"track.gauge", F_QTY, L, 1.0, 1.7, 0, S(gauge), 0, 0, "1435mm", "track gauge"},
     {"track.rail", F_STR, {0}, 0, 0, 0, S(rail_profile), 0, 0, "uic60", "rail profile (name in assets/profiles/ or a file)"},
     {"track.rail_ky", F_QTY, WS_DIM_STIFFNESS, 1e6, 1e10, F_INF, S(rail_ky), 0, 0, "inf",
-     "lateral stiffness of each rail under one wheel (inf = rigid rails; docs/track.md)"},
+     "lateral stiffness of each rail under one wheel (inf = rigid rails; on irregular track the default is 32 MN/m: docs/track.md)"},
     {"track.rail_cy", F_QTY, WS_DIM_DAMPING, 0, 1e8, 0, S(rail_cy), 0, 0, "80kN*s/m",
      "lateral damping of each rail under one wheel, parallel to rail_ky (docs/track.md)"},
     {"track.inclination", F_QTY, WS_DIM_ANGLE, 0, 0.1, 0, S(inclination), 0, 0, "1/40",
@@ -602,17 +602,28 @@ static int validate(ws_scenario *s, ws_error *err) {
             return ws_error_set(err, WS_EINPUT, "%s: load.cg.z = %g m is below the body floor (%g m above rail)", WHERE("load.cg.z"), s->load_cg_z, v->floor_height);
     }
 track_checks:
-    /* On irregular track the default step is 1 ms: at 2 ms the flange impacts it brings diverge or
-       climb numerically (FRA-4/FRA-5, 19 and 25 m/s, 5 seeds each: 9 of 15 runs failed at 2 ms,
-       none at 1 ms). On compliant rails too: at FRA-5 seed 4's two-point contact the wheel's
-       largest Q/P sampled every ms is 1.006, 0.909, 0.975 and 0.990 at 1, 0.5, 0.25 and 0.125 ms
-       (docs/track.md). A default step follows a later change of the track (a sweep's axis), a step
-       the user gives is kept. */
+    /* Defaults that follow the track: set when the track is or becomes irregular (a spectrum or a
+       file, at any scale, so that a sweep over the scale keeps one model), kept when a later change
+       (a sweep's axis) makes it regular again; a value the user gives is kept.
+       - Rails: compliant (WS_RAIL_KY_IRREGULAR) on irregular track, where rigid rails stop most
+         FRA-4/FRA-5 runs as a gauge pinch (4 of 5 seeds each): the rails' spread is what limits
+         such a run. Rigid on design track, as every result before the option.
+       - Step: 1 ms on irregular track, where at 2 ms the flange impacts diverge or climb
+         numerically (FRA-4/FRA-5, 19 and 25 m/s, 5 seeds each: 9 of 15 runs failed at 2 ms,
+         none at 1 ms), and on compliant rails, where at 2 ms the default curve's entry rings
+         from step to step (wheel 2L's Q 1.8 / 13.5 kN, its contact 4 mm to and fro) and at 1 and
+         0.5 ms does not (docs/track.md). */
     {
-        int k = field_index(find_field("run.dt"));
-        if ((s->irr_spectrum != WS_SPEC_NONE || s->irr_file[0]) && s->irr_scale > 0 && strncmp(s->origin[k], "default", 7) == 0) {
+        const int irregular = s->irr_spectrum != WS_SPEC_NONE || s->irr_file[0];
+        char *ok = s->origin[field_index(find_field("track.rail_ky"))], *od = s->origin[field_index(find_field("run.dt"))];
+        if (irregular && strncmp(ok, "default", 7) == 0) {
+            s->rail_ky = WS_RAIL_KY_IRREGULAR;
+            snprintf(ok, sizeof s->origin[0], "default on irregular track (rails that spread: docs/track.md)");
+        }
+        if ((irregular || !isinf(s->rail_ky)) && strncmp(od, "default", 7) == 0 && s->dt > 1e-3) {
             s->dt = 1e-3;
-            snprintf(s->origin[k], sizeof s->origin[0], "default on irregular track (flange impacts need 1 ms: docs/track.md)");
+            snprintf(od, sizeof s->origin[0], "%s", irregular ? "default on irregular track (flange impacts need 1 ms: docs/track.md)"
+                                                              : "default on compliant rails (2 ms rings: docs/track.md)");
         }
     }
     /* a sample per step at most: above the step rate samples would repeat, not resolve more */
