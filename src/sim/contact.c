@@ -357,11 +357,13 @@ int ws_wheel_rail(const ws_model *m, ws_data *d, int i) {
     const double V = fmax(fabs(st.vx), 0.5);
     /* the axle's direction in the track frame (wheelset_contact.h), for the slope turn below: only
        where the track twists */
-    double ax_t[3] = {0, 1, 0};
+    double ax_t[3] = {0, 1, 0}, ctr = 1, str = 0; /* and the track's roll's cos and sin there */
     if (tp.droll != 0) {
         ax_t[0] = -sin(st.yaw);
         ax_t[1] = cos(st.yaw) * cos(st.roll);
         ax_t[2] = cos(st.yaw) * sin(st.roll);
+        ctr = cos(tp.roll);
+        str = sin(tp.roll);
     }
     const double mass = m->wagon.body[WS_B_WHEELSET + i].mass;
     for (int side = 0; side < 2; side++) {
@@ -387,7 +389,7 @@ int ws_wheel_rail(const ws_model *m, ws_data *d, int i) {
                 double th = 0.0;
                 if (tp.droll != 0) {
                     double yc = st.y + c->pos[1], zc = st.z + m->wagon.r0 + c->pos[2];
-                    double kr = tp.droll / (1.0 - tp.curvature * (yc * cos(tp.roll) - zc * sin(tp.roll)));
+                    double kr = tp.droll / (1.0 - tp.curvature * (yc * ctr - zc * str));
                     double tr[3] = {1.0, -kr * zc, kr * yc}; /* the rail's direction (unnormalised) */
                     double an[3] = {ax_t[1] * c->n[2] - ax_t[2] * c->n[1], ax_t[2] * c->n[0] - ax_t[0] * c->n[2],
                                     ax_t[0] * c->n[1] - ax_t[1] * c->n[0]};
