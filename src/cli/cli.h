@@ -141,6 +141,8 @@ void cli_limits_json(struct ws_json *j, const char *key, const struct ws_case_li
 void cli_plausibility(const char *cmd, const struct ws_scenario *s);
 /* The same for a speed alone (advise's and map's speed lists). */
 void cli_plausible_speed(const char *cmd, const struct ws_scenario *s, double v);
+/* The warning for a step above 1 ms on compliant rails (run, advise, sweep: the commands that step). */
+void cli_plausible_step(const char *cmd, const struct ws_scenario *s);
 
 /* The gnuplot palette command of every |UN| map (map, plot of sweeps): close to viridis
  * (perceptually uniform), drawn over 0 .. the dP/P limit (cmd_map.c). */

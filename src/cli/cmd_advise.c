@@ -152,6 +152,7 @@ int cmd_advise(int argc, char **argv) {
         return WS_EINPUT;
     if (ws_standard_load(stdname, &st, &e)) return cli_fail(&e);
     cli_plausibility("advise", &s);
+    cli_plausible_step("advise", &s);
     for (int i = 0; i < nv; i++) cli_plausible_speed("advise", &s, vs[i]);
     /* the limits at each condition, for the header (ws_advise takes them per condition the same way) */
     ws_case_limits lims[WS_ADVISE_MAX_COND];

@@ -419,6 +419,7 @@ int cmd_run(int argc, char **argv) {
     ws_case_limits lim;
     ws_scenario_case_limits(&st, &s, &lim);
     cli_plausibility("run", &s);
+    cli_plausible_step("run", &s);
     if (out && cli_output_scenario("run", "-o", out, 0, &s, st.file)) return WS_EINPUT;
     if (hz * s.dt > 1 + 1e-9) return cli_failf(WS_EINPUT, "run: --rate %g Hz is above the step rate 1/run.dt = %g Hz", hz, 1 / s.dt);
     if (!play) { /* before the model build (0.5 s when the tables are not in the cache), so that a signal then also stops cleanly */

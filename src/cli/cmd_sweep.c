@@ -193,6 +193,7 @@ int cmd_sweep(int argc, char **argv) {
     static ws_standard st;
     ws_error e;
     if (ws_scenario_load(c.pos[0], c.sets, c.nsets, &s, &e)) return cli_fail(&e);
+    if (!analytic) cli_plausible_step("sweep", &s); /* the base's: an axis may change either */
     if (ws_standard_load(stdname, &st, &e)) return cli_fail(&e);
     if (cli_output_scenario("sweep", "-o", out, 1, &s, st.file)) return WS_EINPUT;
     if (analytic && ws_qs_curve_supported(&s, "sweep --analytic", &e)) return cli_fail(&e);

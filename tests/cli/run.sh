@@ -41,6 +41,10 @@ has "$tmp/out" '"pass": false' "a stopped run does not pass"
 # (the wagon is set down in the settling phase before it): its maxima name wheelsets 1..4, never
 # the "wheel 0L" / "wheelset": 0 of a maximum that no sample set (without a set-down sample the
 # text says "none" and the JSON has no wheelset: steady.c, cmd_run.c).
+expect 0 "compliant rails at 2 ms" -- "$WS" run scenarios/default.yaml --quiet --set run.duration=0.1s --set track.rail_ky=32MN/m --set run.dt=2ms -o "$tmp/c2.csv"
+has "$tmp/err" "warning: run.dt = 2 ms on compliant rails (track.rail_ky = 32 MN/m)" "compliant rails' step warning"
+expect 0 "compliant rails at their default step" -- "$WS" run scenarios/default.yaml --quiet --set run.duration=0.1s --set track.rail_ky=32MN/m -o "$tmp/c1.csv"
+if grep -q "warning" "$tmp/err"; then echo "FAIL: a warning at the compliant rails' default step"; fails=$((fails+1)); fi
 expect 0 "run of one step" -- "$WS" run scenarios/default.yaml --quiet --set run.duration=2ms -o "$tmp/one.csv"
 has "$tmp/out" "simulated in 1 step of 0.002 s" "one step: singular"
 grep -Eq 'wheel(set)? 0|bogie 0' "$tmp/out" && { echo "FAIL: a wheelset, wheel or bogie 0"; cat "$tmp/out"; fails=$((fails+1)); }
