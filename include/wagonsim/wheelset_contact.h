@@ -177,10 +177,6 @@ int ws_wsc_eval_law(const ws_wsc_model *m, int creep, const ws_wsc_state *s, ws_
    Returns WS_OK, or WS_WSC_CLAMPED where that wheel's lookup used the table's edge. */
 int ws_wsc_eval_wheel(const ws_wsc_model *m, const ws_wsc_state *s, int side, ws_wsc_result *out);
 
-/* The resultant F, M of a result's points (each point's F, Mz and position), as ws_wsc_eval sums
-   them: for a caller that has changed the points' forces. */
-void ws_wsc_resultant(ws_wsc_result *r);
-
 /* The interpolated geometry of one wheel at (y, roll) with z = 0 (for tests and the error
    measurement): the cell's branches (the union of its corners' minima), largest weight first, at
    most WS_GEOM_MAX_CONTACTS, as ws_contact (gap, delta, r, yw, yr, A, B; yt/zt/curvatures not

@@ -28,8 +28,8 @@ void cli_plausible_speed(const char *cmd, const ws_scenario *s, double v) {
 }
 
 /* Compliant rails above 1 ms: a step the user gave (their default is 1 ms). At 2 ms the default
-   curve's entry rings from step to step on them, at 1.5 ms less (wheel 2L's Q down to 0.96 and
-   5.6 kN, against 6.4 kN at 1 ms: docs/track.md, "The step on compliant rails"). */
+   curve's entry rings from step to step on them, at 1.5 ms less (wheel 2L's Q down to 0.97 and
+   5.6 kN, against 6.6 kN at 1 ms: docs/track.md, "The step on compliant rails"). */
 void cli_plausible_step(const char *cmd, const ws_scenario *s) {
     if (!isinf(s->rail_ky) && s->dt > 1e-3 * (1 + 1e-9))
         fprintf(stderr, "wagonsim %s: warning: run.dt = %g ms on compliant rails (track.rail_ky = %g MN/m): their default is 1 ms; "

@@ -476,6 +476,21 @@ static void cross(const double a[3], const double b[3], double c[3]) {
 
 static double dot(const double a[3], const double b[3]) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
 
+/* The wheelset's resultant F, M from its points' forces and positions. */
+static void resultant(ws_wsc_result *r) {
+    for (int k = 0; k < 3; k++) r->F[k] = r->M[k] = 0;
+    for (int side = 0; side < 2; side++)
+        for (int q = 0; q < r->n[side]; q++) {
+            const ws_wsc_point *P = &r->p[side][q];
+            double mom[3];
+            cross(P->pos, P->F, mom);
+            for (int k = 0; k < 3; k++) {
+                r->F[k] += P->F[k];
+                r->M[k] += mom[k] + P->Mz * P->n[k];
+            }
+        }
+}
+
 /* The wheels in the mask (bit 0 the left, bit 1 the right) afresh, the others' points kept from
    out; then the wheelset's resultant from both wheels' points, in the same order either way. out
    ends as if zeroed first: a wheel's points beyond its n are zeroed, every field of the others set. */
@@ -597,23 +612,10 @@ static int eval_wheels(const ws_wsc_model *m, int creep, const ws_wsc_state *s, 
             for (int k = 0; k < 3; k++) P->F[k] = N * P->n[k] + co.Fx * P->t1[k] + co.Fy * P->t2[k];
         }
     }
-    ws_wsc_resultant(out);
+    resultant(out);
     return clamped ? WS_WSC_CLAMPED : WS_OK;
 }
 
-void ws_wsc_resultant(ws_wsc_result *r) {
-    for (int k = 0; k < 3; k++) r->F[k] = r->M[k] = 0;
-    for (int side = 0; side < 2; side++)
-        for (int q = 0; q < r->n[side]; q++) {
-            const ws_wsc_point *P = &r->p[side][q];
-            double mom[3];
-            cross(P->pos, P->F, mom);
-            for (int k = 0; k < 3; k++) {
-                r->F[k] += P->F[k];
-                r->M[k] += mom[k] + P->Mz * P->n[k];
-            }
-        }
-}
 
 int ws_wsc_eval(const ws_wsc_model *m, const ws_wsc_state *s, ws_wsc_result *out) {
     return eval_wheels(m, m->p.creep, s, 3, out);

@@ -114,44 +114,6 @@ static void left_rail(const ws_model *m, ws_data *d, int i, double s, const ws_w
 #define RAIL_FTOL 300.0 /* N: the rail's force balance, 0.25 % of a wheel load */
 #define RAIL_ITER 24
 
-/* The rail's last Newton step, taken without a new evaluation: the rail moves on by dy to the
- * root of the linearised balance, and the wheel's points take the Hertz load of their penetration
- * there, pen - dy sin(delta) (exact for Hertz at the evaluated geometry; the ellipse and the creep
- * coefficients with it, the creep forces in proportion to the load). Without it each step's rail
- * lands anywhere within RAIL_FTOL of its balance, the damper carrying that over (~9 um of jitter
- * between a wheelset's rails on tread contact): at S1002/UIC60's contact jump it gave a centred
- * wheelset's wheels 131 / 97 kN (test gauge_only_changes_contact_geometry's track, |UN| 0.15;
- * 0.045 and 0.023 at 100 and 30 N, 0.019 on rigid rails under a 10 um alignment). A wheel whose
- * point would leave contact keeps its evaluation (a step too large for the linearisation). */
-static void rail_close(ws_wsc_result *r, int side, double dy, double *dr) {
-    for (int k = 0; k < r->n[side]; k++) {
-        const ws_wsc_point *c = &r->p[side][k];
-        if (c->N > 0 && !(c->pen - dy * sin(c->delta) > 0)) return;
-    }
-    for (int k = 0; k < r->n[side]; k++) {
-        ws_wsc_point *c = &r->p[side][k];
-        const double pen = c->pen - dy * sin(c->delta);
-        if (c->N > 0) {
-            const double x = pen / c->pen, x12 = sqrt(x); /* N ~ pen^1.5, a b ~ N^(2/3) ~ pen */
-            c->N *= x * x12;
-            c->kn *= x12;
-            c->a *= x12;
-            c->b *= x12;
-            c->f11 *= x;
-            c->f22 *= x;
-            c->f23 *= x * x12;
-            c->Fx *= x * x12;
-            c->Fy *= x * x12;
-            c->Mz *= x * x12;
-            c->pen_ref = pen;
-            for (int a = 0; a < 3; a++) c->F[a] = c->N * c->n[a] + c->Fx * c->t1[a] + c->Fy * c->t2[a];
-        }
-        c->pen = pen;
-    }
-    ws_wsc_resultant(r);
-    dr[side] += dy;
-}
-
 static int rail_solve(const ws_model *m, ws_data *d, int i, ws_wsc_state *st, const ws_track_frame *f, ws_wsc_result *r) {
     double q[2] = {0, 0};
     for (int side = 0; side < 2; side++)
@@ -174,7 +136,6 @@ static int rail_solve(const ws_model *m, ws_data *d, int i, ws_wsc_state *st, co
     }
     double lo[2] = {-INFINITY, -INFINITY}, hi[2] = {INFINITY, INFINITY}; /* g < 0 below lo, > 0 above hi */
     double xp[2] = {NAN, NAN}, gp[2] = {NAN, NAN}; /* the last iterate and its g */
-    double gend[2] = {0, 0}, kend[2] = {kc, kc}; /* g and its slope where each rail balanced */
     int rcs[2] = {WS_OK, WS_OK}, it = 0, jump[2] = {0, 0}, done[2] = {0, 0};
     for (;; it++) {
         /* a wheel whose rail has its balance keeps its evaluation: its rail stays, so a new one
@@ -207,12 +168,7 @@ static int rail_solve(const ws_model *m, ws_data *d, int i, ws_wsc_state *st, co
                          d->t, i + 1, side == 0 ? "left" : "right");
                 return WS_ERUN;
             }
-            if (fabs(g) <= RAIL_FTOL) {
-                done[side] = 1;
-                gend[side] = g;
-                kend[side] = kc + kl;
-                continue;
-            }
+            if (fabs(g) <= RAIL_FTOL) { done[side] = 1; continue; }
             if (g < 0) lo[side] = dr[side]; else hi[side] = dr[side];
             /* a bracket closed to what moves the forces by less than RAIL_FTOL, with no root in it:
                the lookup's jump between two minima; the rail stays at the bracket's end it has */
@@ -239,8 +195,6 @@ static int rail_solve(const ws_model *m, ws_data *d, int i, ws_wsc_state *st, co
         dr[1] = nx[1];
     }
     const int rc = rcs[0] != WS_OK ? rcs[0] : rcs[1];
-    for (int side = 0; side < 2; side++)
-        if (done[side] && !jump[side]) rail_close(r, side, -gend[side] / kend[side], dr);
     if (d->timing) {
         d->cost.rail_jumps += jump[0] || jump[1];
         d->cost.rail_unsolved += !(done[0] && done[1]);
