@@ -611,7 +611,7 @@ track_checks:
        - Step: 1 ms on irregular track, where at 2 ms the flange impacts diverge or climb
          numerically (FRA-4/FRA-5, 19 and 25 m/s, 5 seeds each: 9 of 15 runs failed at 2 ms,
          none at 1 ms), and on compliant rails, where at 2 ms the default curve's entry rings
-         from step to step (wheel 2L's Q between 0.96 and 18.4 kN, its contact 4 mm to and fro)
+         from step to step (wheel 2L's Q between 0.97 and 18.5 kN, its contact 4 mm to and fro)
          and at 1 ms far less (docs/track.md, "The step on compliant rails"). */
     {
         const int irregular = s->irr_spectrum != WS_SPEC_NONE || s->irr_file[0];
