@@ -194,10 +194,10 @@ TEST(cross_level_acts_as_slow_cant) {
  * rounding asymmetry: measured |y| 1.5e-14 m with the rigid carbody, 1e-8 m (the same in Release
  * and Debug+ASan) since the carbody twists (issue 8), and 6.7 um of contact-point asymmetry (the
  * S1002/UIC60 contact jump at y ~ 0 magnifies y). Tolerances: |y| < 10 um (1/400 of the gauge wave), contact asymmetry < 0.1 mm (1 %
- * of the 14 mm shift), |UN| < 1e-3. On rigid rails (given: irregular track's default is compliant):
- * compliant rails balance each wheel's rail to a tolerance, not to rounding: their 300 N carried on
- * by the rail's damper is ~9 um of jitter between the two rails, which at S1002/UIC60's contact jump
- * gives |UN| 0.095 here (docs/track.md, "Lateral rail compliance"). */
+ * of the 14 mm shift), |UN| < 1e-3. The run gives rigid rails explicitly (irregular track's default
+ * is compliant): compliant rails balance each wheel's rail to a tolerance, not to rounding, and
+ * their 300 N, carried on by the rail's damper, is ~9 um of jitter between the two rails, which at
+ * S1002/UIC60's contact jump gives |UN| 0.095 here (docs/track.md, "Lateral rail compliance"). */
 TEST(gauge_only_changes_contact_geometry) {
     const double L = 300.0;
     const char *p = tmp_path("gauge.csv");
